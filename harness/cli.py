@@ -14,7 +14,7 @@ from rich.table import Table
 from rich.text import Text
 
 from checks import all_kinds
-from harness import reports, schema
+from harness import backends, reports, schema
 from harness.engine import Settings
 from harness.errors import SpecError
 from harness.runner import run_claims
@@ -66,11 +66,21 @@ def main():
 @click.option("--jobs", "-j", default=1, show_default=True, type=click.IntRange(1, 64), help="Claims checked at once.")
 @click.option("-k", "pattern", help="Only claims whose id (file stem/claim id) contains this, or matches this glob.")
 @click.option("--kind", type=click.Choice(sorted(all_kinds())), help="Only claims of this kind.")
-def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pattern, kind):
+@click.option("--backend", type=click.Choice(backends.CHOICES), default="both", show_default=True,
+              help="The computer algebra: SymPy, Maxima, or both (both: every installed one).")
+def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pattern, kind, backend):
     """Check the claims under PATHS (default: problems/)."""
+    try:
+        chosen = backends.choose(backend)
+    except backends.BackendUnavailable as exc:
+        err.print(Text(f"error: {exc}", style="red"), soft_wrap=True)
+        sys.exit(SPEC_ERROR)
+    notice = backends.notice(chosen) if backend == "both" else None
+    if notice:
+        err.print(Text(f"note: {notice}", style="yellow"), soft_wrap=True)
     problems = _load(paths)
     claims = _select(problems, pattern, kind)
-    settings = Settings(samples=samples, seed=seed, timeout=timeout)
+    settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=chosen)
     start = time.perf_counter()
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                   TextColumn("{task.fields[last]}", markup=False), console=err, transient=True) as progress:
@@ -79,7 +89,7 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
                              on_done=lambda r: progress.update(task, advance=1, last=f"{r['id']}: {r['verdict']}"))
     seconds = time.perf_counter() - start
     unchecked = sum(len(p.unchecked) for p in problems)
-    report = reports.json_report(results, settings=settings, seconds=seconds, unchecked=unchecked)
+    report = reports.json_report(results, settings=settings, seconds=seconds, unchecked=unchecked, notice=notice)
     if json_path:
         reports.write_json(json_path, report)
     if junit_path:
@@ -87,11 +97,11 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
     if html_dir:
         from harness.report_html import write_html
         err.print(f"HTML report: {write_html(html_dir, report)}", soft_wrap=True)
-    _print_summary(results, report["summary"], seconds)
+    _print_summary(results, report["summary"], seconds, notice)
     sys.exit(0 if report["summary"]["mismatches"] == 0 else 1)
 
 
-def _print_summary(results, totals, seconds):
+def _print_summary(results, totals, seconds, notice=None):
     mismatches = [r for r in results if not r["ok"]]
     if mismatches:
         table = Table(title="Claims that do not meet their expectation", show_lines=True)
@@ -108,6 +118,13 @@ def _print_summary(results, totals, seconds):
                                                "ok", "mismatches")))
     out.print(counts)
     out.print(f"errata confirmed: {totals['errata_confirmed']}")
+    rates = totals.get("proof_rates")
+    if rates and rates["claims"]:
+        shown = ", ".join(f"{backends.title(name)} alone {n}" for name, n in rates["alone"].items())
+        out.print(f"proof rate of the {rates['claims']} claims expected to hold with an equality to prove: "
+                  f"{shown}, together {rates['together']}")
+    if notice:
+        out.print(f"note: {notice}")
 
 
 @main.command()
@@ -132,7 +149,8 @@ def report(results, html_dir, github):
             click.echo(line)
     if not html_dir and not github:
         summary = data.get("summary") or reports.summary(data["claims"])
-        _print_summary(data["claims"], summary, (data.get("run") or {}).get("seconds") or 0.0)
+        run = data.get("run") or {}
+        _print_summary(data["claims"], summary, run.get("seconds") or 0.0, run.get("notice"))
 
 
 @main.command()

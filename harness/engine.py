@@ -8,11 +8,11 @@ from __future__ import annotations
 
 import time
 import zlib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sympy as sp
 
-from harness import numeric, sampling, symbolic
+from harness import backends, numeric, sampling, symbolic
 from harness.errors import SpecError
 from harness.jet import to_jet
 from harness.verdicts import Outcome, Part, Verdict
@@ -23,11 +23,13 @@ class Settings:
     samples: int = 100
     seed: int = 0
     timeout: float = 60.0
+    backends: tuple = field(default_factory=backends.choose)  # every installed backend unless chosen
 
     @property
     def symbolic_budget(self):
-        """Seconds of symbolic work per claim: half of the timeout, leaving the rest to sampling."""
-        return self.timeout * 0.5
+        """Seconds of symbolic work per claim and backend, whatever other backends run, so that a
+        backend proves the same claims alone as beside another. The rest of the timeout is sampling's."""
+        return self.timeout * 0.35
 
     @property
     def per_strategy(self):
@@ -57,7 +59,7 @@ def pairs_of(lhs, rhs):
     raise SpecError(f"the two sides have different shapes: {shape(lhs)} and {shape(rhs)}")
 
 
-QUICK_SECONDS = 2.0  # per part, in the first, cheap pass of the symbolic backend
+QUICK_SECONDS = 2.0  # per part and backend, in the first, cheap pass
 
 
 class Engine:
@@ -65,15 +67,16 @@ class Engine:
         self.claim = claim
         self.table = claim.problem.table
         self.settings = settings
-        self.symbolic_spent = 0.0
+        self.backends = [backends.BACKENDS[name] for name in settings.backends]
+        self.spent = {b.name: 0.0 for b in self.backends}  # symbolic seconds, each in its backend's clock
         self.seed = zlib.crc32(f"{settings.seed}:{claim.global_id}".encode())
 
-    def symbolic_left(self):
-        """Symbolic seconds left for this claim: sampling time does not count against it."""
-        return self.settings.symbolic_budget - self.symbolic_spent
+    def symbolic_left(self, backend):
+        """Symbolic seconds left to a backend for this claim: sampling time does not count against it."""
+        return self.settings.symbolic_budget - self.spent[backend.name]
 
     def jet(self, expr):
-        return to_jet(expr, self.table)
+        return to_jet(expr)
 
     # equalities --------------------------------------------------------------
 
@@ -83,47 +86,33 @@ class Engine:
         where = [self.jet(c) for c in self.claim.where]
         sides = [([self.jet(l) for l, _ in c.pairs], [self.jet(r) for _, r in c.pairs]) for c in comparisons]
         differences = [[l - r for l, r in zip(lhs, rhs)] for lhs, rhs in sides]
-        proofs = [self.prove(d, where, quick=True) for d in differences]
+        proofs = [{b.name: self.prove(b, d, where, quick=True) for b in self.backends} for d in differences]
         samples = [self.sample(lhs, rhs, where, c) for c, (lhs, rhs) in zip(comparisons, sides)]
-        # The full ladder only where it can still change the verdict: a part with a confirmed
-        # counterexample is refuted (the quick pass above has already looked for a conflict).
-        undecided = [i for i, proof in enumerate(proofs) if proof.result == "unknown" and samples[i].point is None]
-        for n, i in enumerate(undecided):
-            share = max(0.0, self.symbolic_left()) / (len(undecided) - n)
-            full = self.prove(differences[i], where, budget=share)
-            full.seconds += proofs[i].seconds
-            proofs[i] = full
+        # Each backend's full ladder, only where it can still change that backend's answer: a part with a
+        # confirmed counterexample is refuted (the quick pass above has already looked for a conflict).
+        for b in self.backends:
+            undecided = [i for i, proof in enumerate(proofs) if proof[b.name].result == "unknown" and samples[i].point is None]
+            for n, i in enumerate(undecided):
+                share = max(0.0, self.symbolic_left(b)) / (len(undecided) - n)
+                full = self.prove(b, differences[i], where, budget=share)
+                full.seconds += proofs[i][b.name].seconds
+                proofs[i][b.name] = full
         parts = [self._verdict(c.label, proof, found) for c, proof, found in zip(comparisons, proofs, samples)]
         return Outcome.of_parts(parts, what)
 
     def decide(self, comparison: Comparison) -> Part:
         return self.compare([comparison]).parts[0]
 
-    def prove(self, differences, where, quick=False, budget=None):
-        """All differences zero? One SymbolicResult for the group (quick: the cheap strategies only)."""
-        start = time.process_time()
-        try:
-            return self._prove(differences, where, quick, budget, start)
-        finally:
-            self.symbolic_spent += time.process_time() - start
-
-    def _prove(self, differences, where, quick, budget, start):
-        free = set().union(*(d.free_symbols for d in differences)) if differences else set()
-        stronger = symbolic.assumptions_from(where, free)
-        strategies = []
-        for d in differences:
-            left = max(0.0, (budget if budget is not None else self.symbolic_left()) - (time.process_time() - start))
-            if quick:
-                result = symbolic.prove_zero(d.xreplace(stronger), budget=min(left, QUICK_SECONDS),
-                                             per_strategy=QUICK_SECONDS, strategies=symbolic.QUICK_STRATEGIES)
-            else:
-                result = symbolic.prove_zero(d.xreplace(stronger), budget=left, per_strategy=self.settings.per_strategy)
-            if result.result != "zero":
-                result.seconds = time.process_time() - start
-                return result
-            strategies.append(result.strategy)
-        used = max(strategies, key=_strategy_rank) if strategies else "trivial"
-        return symbolic.SymbolicResult("zero", used, time.process_time() - start)
+    def prove(self, backend, differences, where, quick=False, budget=None):
+        """All differences zero, for one backend? (quick: its cheap strategies only, briefly)"""
+        left = max(0.0, self.symbolic_left(backend))
+        if quick:
+            budget, per_strategy = min(left, QUICK_SECONDS), QUICK_SECONDS
+        else:
+            budget, per_strategy = min(left, left if budget is None else budget), self.settings.per_strategy
+        result = backends.prove_group(backend, differences, where, budget=budget, per_strategy=per_strategy, quick=quick)
+        self.spent[backend.name] += result.seconds
+        return result
 
     def sample(self, lhs, rhs, where, comparison):
         exprs, families = sampling.concretize(lhs + rhs + [c for c in where], self.table)
@@ -183,10 +172,18 @@ class Engine:
                                     for name, family in families.items()]
         return example
 
-    def _verdict(self, label, proof, found) -> Part:
-        symbolic_info = [proof.as_dict()]
-        backend = f"{proof.backend} ({proof.strategy})"
-        part = Part(label, Verdict.INCONCLUSIVE, symbolic=symbolic_info, valid_samples=found.valid)
+    def _verdict(self, label, proofs, found) -> Part:
+        """One part's verdict from each backend's answer and the sampling (see Verdict)."""
+        zero = [r for r in proofs.values() if r.result == "zero"]
+        nonzero = [r for r in proofs.values() if r.result == "nonzero"]
+        part = Part(label, Verdict.INCONCLUSIVE, symbolic=[r.as_dict() for r in proofs.values()],
+                    valid_samples=found.valid, proved_by=[r.backend for r in zero])
+        by = lambda results: " and ".join(f"{_title(r.backend)} ({r.strategy})" for r in results)
+        if zero and nonzero:
+            part.verdict = Verdict.CONFLICT
+            part.detail = (f"{by(zero)} reduces the difference to 0, but {by(nonzero)} to the nonzero constant "
+                           f"{nonzero[0].residue}")
+            return part
         if found.error and found.point is None:
             part.detail = f"sampling failed ({found.error}) after {found.valid} valid samples"
             return part
@@ -194,17 +191,18 @@ class Engine:
             part.counterexample = found.counterexample
             shown = ", ".join(f"{k}={v}" for k, v in found.counterexample["point"].items())
             sides = f"lhs = {found.counterexample['lhs']}, rhs = {found.counterexample['rhs']}"
-            if proof.result == "zero":
+            if zero:
                 part.verdict = Verdict.CONFLICT
-                part.detail = f"{backend} reduces the difference to 0, but at {shown}: {sides}"
+                part.detail = f"{by(zero)} reduces the difference to 0, but at {shown}: {sides}"
             else:
                 part.verdict = Verdict.REFUTED
                 part.detail = f"counterexample at {shown}: {sides}"
-        elif proof.result == "zero":
+        elif zero:
             part.verdict = Verdict.PROVED
-            part.detail = f"{backend}; {found.valid} samples agree"
-        elif proof.result == "nonzero":
-            part.detail = f"{proof.backend} reduces the difference to a nonzero constant, but no sample confirms it"
+            part.detail = f"{by(zero)}; {found.valid} samples agree"
+        elif nonzero:
+            part.detail = (f"{by(nonzero)} reduces the difference to the nonzero constant {nonzero[0].residue}, "
+                           "but no sample confirms it")
         elif found.valid >= found.needed:
             part.verdict = Verdict.NUMERIC
             part.detail = f"no symbolic proof; {found.valid} samples agree"
@@ -243,10 +241,9 @@ class Engine:
     def nonvanishing(self, label, expr):
         """Holds when expr is not identically zero: a sample point where it is nonzero."""
         e = self.jet(expr)
-        proof = self.prove([e], [], budget=min(self.symbolic_left(), 5.0))
-        if proof.result == "zero":
-            return Part(label, Verdict.REFUTED, f"it is identically zero ({proof.strategy})", {"point": {}, "lhs": "0", "rhs": "0"},
-                        symbolic=[proof.as_dict()])
+        proofs = [self.prove(b, [e], [], budget=min(self.symbolic_left(b), 5.0)) for b in self.backends]
+        symbolic_info = [p.as_dict() for p in proofs]
+        zero = [p for p in proofs if p.result == "zero"]
         exprs, families = sampling.concretize([e], self.table)
         declarations = self._declarations(exprs, families)
         evaluator = numeric.Evaluator(exprs, list(declarations))
@@ -266,17 +263,26 @@ class Engine:
 
         # A witness is not shrunk: shrinking would push it towards the smallest nonzero value.
         found = sampling.search(probe, declarations, samples=self.settings.samples, seed_value=self.seed, shrink=False)
+        part = Part(label, Verdict.INCONCLUSIVE, symbolic=symbolic_info, valid_samples=found.valid)
         if found.point is not None:  # one point where it is nonzero proves that it is not identically zero
             shown = ", ".join(f"{s.name}={numeric.show(v)}" for s, v in found.point.items() if "." not in s.name)
-            return Part(label, Verdict.PROVED, f"nonzero, e.g. {found.info['value']} at {shown or 'any point'}",
-                        symbolic=[proof.as_dict()], valid_samples=found.valid)
-        if found.valid < min(self.settings.samples, sampling.domain_size(declarations.values()) or self.settings.samples):
-            return Part(label, Verdict.INCONCLUSIVE, f"only {found.valid} valid samples, all zero",
-                        symbolic=[proof.as_dict()], valid_samples=found.valid)
-        return Part(label, Verdict.REFUTED, "zero at every sample point", {"point": {}, "lhs": "0", "rhs": "nonzero"},
-                    symbolic=[proof.as_dict()], valid_samples=found.valid)
+            witness = f"nonzero, e.g. {found.info['value']} at {shown or 'any point'}"
+            if zero:
+                part.verdict = Verdict.CONFLICT
+                part.detail = f"{' and '.join(_title(p.backend) for p in zero)} reduces it to 0, but it is {witness}"
+            else:
+                part.verdict, part.detail = Verdict.PROVED, witness
+        elif zero:
+            strategies = ", ".join(f"{_title(p.backend)} ({p.strategy})" for p in zero)
+            part.verdict, part.detail = Verdict.REFUTED, f"it is identically zero ({strategies})"
+            part.counterexample = {"point": {}, "lhs": "0", "rhs": "0"}
+        elif found.valid < min(self.settings.samples, sampling.domain_size(declarations.values()) or self.settings.samples):
+            part.detail = f"only {found.valid} valid samples, all zero"
+        else:
+            part.verdict, part.detail = Verdict.REFUTED, "zero at every sample point"
+            part.counterexample = {"point": {}, "lhs": "0", "rhs": "nonzero"}
+        return part
 
 
-def _strategy_rank(name):
-    order = ["trivial", "as written", "doit"] + [n for n, _ in symbolic.STRATEGIES]
-    return order.index(name) if name in order else len(order)
+def _title(backend_name):
+    return backends.BACKENDS[backend_name].title if backend_name in backends.BACKENDS else backend_name

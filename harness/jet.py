@@ -27,7 +27,7 @@ def evaluate_all(value):
     return value
 
 
-def to_jet(expr, table):
+def to_jet(expr):
     """A claim's expression ready to check: its derivatives carried out.
 
     Expressions are built in jet form already (symbols.py); what is left is the calculus the

@@ -554,19 +554,29 @@ class _Process:
     owner: int                  # os.getpid() of the process that started it
     selector: selectors.BaseSelector
     buffer: bytearray = field(default_factory=bytearray)
+    borrower: int | None = None  # the forked worker using a lent process, if not its owner
+
+
+def _selector(popen):
+    selector = selectors.DefaultSelector()
+    selector.register(popen.stdout, selectors.EVENT_READ)
+    return selector
 
 
 class MaximaSession:
     """One Maxima process, started lazily, restarted after a crash, a timeout or garbage.
 
     request(code, timeout) runs Maxima statements and returns the fields of the
-    line they print with cc_result(...). A forked child never uses its parent's
-    process: the owner pid is checked on every request.
+    line they print with cc_result(...). A forked child does not use its parent's
+    process, unless the session is lent (lend=True): the runner keeps one lent
+    session per job slot, so that one process serves the claims of that slot one
+    worker at a time, and checks it with settle() after each worker.
     """
 
-    def __init__(self, binary=BINARY, start_timeout=30.0):
+    def __init__(self, binary=BINARY, start_timeout=30.0, lend=False):
         self.binary = binary
         self.start_timeout = start_timeout
+        self.lend = lend
         self._proc: _Process | None = None
         self._counter = 0
         self.generation = 0      # incremented at every (re)start: state kept in Maxima is gone
@@ -578,11 +588,25 @@ class MaximaSession:
     @property
     def pid(self):
         p = self._proc
-        return p.popen.pid if p is not None and p.owner == os.getpid() else None
+        return p.popen.pid if p is not None and (p.owner == os.getpid() or self.lend) else None
 
     def alive(self):
         p = self._proc
-        return p is not None and p.owner == os.getpid() and p.popen.poll() is None
+        if p is None:
+            return False
+        if p.owner == os.getpid():
+            return p.popen.poll() is None
+        if not self.lend:
+            return False
+        try:  # not our child: poll() cannot see it, a signal 0 can
+            os.kill(p.popen.pid, 0)
+            return True
+        except OSError:
+            return False
+
+    def start(self):
+        """Start the process now (the runner does, before it lends the session to a worker)."""
+        self._ensure()
 
     def _spawn(self):
         path = shutil.which(self.binary)
@@ -592,9 +616,7 @@ class MaximaSession:
                                  stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True,
                                  preexec_fn=_die_with_parent)
         os.set_blocking(popen.stdout.fileno(), False)
-        selector = selectors.DefaultSelector()
-        selector.register(popen.stdout, selectors.EVENT_READ)
-        self._proc = _Process(popen, os.getpid(), selector)
+        self._proc = _Process(popen, os.getpid(), _selector(popen))
         self.generation += 1
         try:
             self._exchange(PRELUDE, self.start_timeout, tagged=False)
@@ -605,27 +627,43 @@ class MaximaSession:
     def _ensure(self):
         p = self._proc
         if p is not None and p.owner != os.getpid():
-            # Inherited through fork: the parent owns that process. Forget it without touching it.
-            try:
-                p.selector.close()
-            except Exception:
-                pass
-            for stream in (p.popen.stdin, p.popen.stdout):
-                try:  # closes this process's copies of the pipes only; the parent keeps its own
-                    stream.close()
-                except OSError:
-                    pass
-            p.popen.returncode = 0  # never wait for, signal or reap the parent's child from here
-            self._proc = None
-        if self._proc is not None and self._proc.popen.poll() is not None:
+            if self.lend and p.borrower != os.getpid():
+                # Borrowed through fork: our own selector (an inherited epoll is shared) and buffer.
+                self._proc = _Process(p.popen, p.owner, _selector(p.popen), borrower=os.getpid())
+            elif not self.lend:
+                self._forget()
+        if self._proc is not None and not self.alive():
             self._kill()
         if self._proc is None:
             self._spawn()
 
-    def _kill(self):
+    def _forget(self):
+        """Drop an inherited process without waiting for it: it is the parent's child, not ours."""
         p, self._proc = self._proc, None
-        if p is None or p.owner != os.getpid():
+        try:
+            p.selector.close()
+        except Exception:
+            pass
+        for stream in (p.popen.stdin, p.popen.stdout):
+            try:  # closes this process's copies of the pipes only; the parent keeps its own
+                stream.close()
+            except OSError:
+                pass
+        p.popen.returncode = 0  # never wait for or reap the parent's child from here
+
+    def _kill(self):
+        p = self._proc
+        if p is None:
             return
+        if p.owner != os.getpid():
+            if self.lend:  # a borrowed process in an unknown state: stop it; its owner's settle() restarts it
+                try:
+                    os.killpg(p.popen.pid, signal.SIGKILL)
+                except (ProcessLookupError, PermissionError):
+                    pass
+            self._forget()
+            return
+        self._proc = None
         try:
             os.killpg(p.popen.pid, signal.SIGKILL)  # its own session: the group is Maxima alone
         except (ProcessLookupError, PermissionError):
@@ -644,9 +682,30 @@ class MaximaSession:
         except Exception:
             pass
 
+    def settle(self, timeout=5.0):
+        """After a worker used this lent session: keep the process if it answers in step, else start a
+        new one. Never raises: if Maxima cannot start, the next worker starts its own."""
+        try:
+            if self.alive():
+                self.request(result_statement('"ready"'), timeout)
+                return
+        except MaximaError:
+            pass
+        self.restart_quietly()
+
+    def restart_quietly(self):
+        """A new process (the old one may be in the middle of a killed worker's request); never raises."""
+        try:
+            self.restart()
+        except MaximaError:
+            pass
+
     def close(self):
-        """Stop the process (only if this process started it)."""
-        self._kill()
+        """Stop the process if this process started it; a borrowed one is only let go."""
+        if self._proc is not None and self._proc.owner != os.getpid():
+            self._forget()
+        else:
+            self._kill()
 
     def restart(self):
         self._kill()
@@ -667,9 +726,9 @@ class MaximaSession:
             raise
 
     def _exchange(self, code, timeout, *, tagged):
-        self._counter += 1
-        end = f"@@CC-END-{self._counter}@@"
-        begin = f"@@CC-BEGIN-{self._counter}@@"
+        self._counter += 1  # with the pid: a lent process's markers never repeat across its workers
+        end = f"@@CC-END-{os.getpid()}-{self._counter}@@"
+        begin = f"@@CC-BEGIN-{os.getpid()}-{self._counter}@@"
         text = (f'printf(true, "~%{begin}~%")$\n{code}\n'
                 f'printf(true, "~%{end}~%")$\n')
         p = self._proc
@@ -743,11 +802,19 @@ _SESSION: MaximaSession | None = None
 
 
 def session() -> MaximaSession:
-    """This process's session (a forked child gets a fresh one)."""
+    """This process's session (a forked child gets a fresh one, unless the session is lent)."""
     global _SESSION
     if _SESSION is None:
         _SESSION = MaximaSession()
     return _SESSION
+
+
+def use_session(s: MaximaSession | None) -> MaximaSession | None:
+    """Make `s` the session that session() returns here and in children forked from now on; the
+    previous one is returned, to be put back."""
+    global _SESSION
+    previous, _SESSION = _SESSION, s
+    return previous
 
 
 @atexit.register
@@ -802,13 +869,25 @@ STRATEGIES = (
 )
 
 
-def prove_zero(difference, *, budget, per_strategy, assumptions=(), maxima: MaximaSession | None = None) -> SymbolicResult:
+QUICK_STRATEGIES = ("ratsimp", "trigsimp")
+
+
+def prove(difference, where, *, budget, per_strategy, quick=False) -> SymbolicResult:
+    """The backend's entry point (quick: the cheap strategies only, integrals unevaluated)."""
+    return prove_zero(difference, budget=budget, per_strategy=per_strategy, assumptions=where,
+                      strategies=QUICK_STRATEGIES if quick else None)
+
+
+def prove_zero(difference, *, budget, per_strategy, assumptions=(), strategies=None,
+               maxima: MaximaSession | None = None) -> SymbolicResult:
     """Reduce `difference` to 0 in Maxima with the first strategy that can, within `budget` seconds.
 
     `assumptions` are `where` conditions (SymPy relations); symbol assumptions
     (positive, integer, real, ...) come from the symbols themselves. The result
     is "zero" (strategy: the one that did it), "nonzero" (Maxima reduced it to a
     nonzero number) or "unknown"; the residue says why when nothing decided.
+    strategies: names from STRATEGIES to try (default all); with a subset, integrals,
+    sums and limits are not evaluated.
     """
     start = time.perf_counter()
     elapsed = lambda: time.perf_counter() - start
@@ -834,11 +913,12 @@ def prove_zero(difference, *, budget, per_strategy, assumptions=(), maxima: Maxi
     context = "cc_begin()$\n" + "".join(f"errcatch({s})$\n" for s in setup)
 
     # Step 0: load the expression, evaluate nouns (integrals, sums, limits) if any, classify.
-    has_nouns = difference.has(sp.Integral, sp.Sum, sp.Limit, sp.Product)
+    has_nouns = strategies is None and difference.has(sp.Integral, sp.Sum, sp.Limit, sp.Product)
     load = f"cc_e0: {expr_code}$\n"
     if has_nouns:
         load += "cc_ev: errcatch(ev(cc_e0, nouns))$\ncc_e0: if cc_ev = [] then cc_e0 else first(cc_ev)$\n"
-    ladder = [("as written" if not has_nouns else "nouns", "cc_e0")] + list(STRATEGIES)
+    ladder = [("as written" if not has_nouns else "nouns", "cc_e0")]
+    ladder += [(name, code) for name, code in STRATEGIES if strategies is None or name in strategies]
     generation, loaded_with_nouns = None, has_nouns
     last_residue = None
     for name, code in ladder:

@@ -11,7 +11,7 @@ import hypothesis
 import mpmath
 import sympy
 
-from harness import __version__
+from harness import __version__, backends
 from harness.verdicts import Verdict
 
 
@@ -20,19 +20,34 @@ def summary(results):
     ok = sum(r["ok"] for r in results)
     return {"total": len(results), "ok": ok, "mismatches": len(results) - ok,
             **{str(v): counts.get(str(v), 0) for v in Verdict},
-            "errata_confirmed": sum(1 for r in results if not r["expect"] and r["ok"])}
+            "errata_confirmed": sum(1 for r in results if not r["expect"] and r["ok"]),
+            "proof_rates": proof_rates(results)}
 
 
-def versions():
-    return {"claimcheck": __version__, "sympy": sympy.__version__, "mpmath": mpmath.__version__,
-            "hypothesis": hypothesis.__version__, "python": platform.python_version()}
+def proof_rates(results):
+    """Of the claims expected to hold that have an equality to prove: how many each backend proves
+    alone, and how many the run proved with all its backends together."""
+    counted = [r for r in results if r["expect"] and r.get("proved_alone")]
+    names = list(dict.fromkeys(name for r in counted for name in r["proved_alone"]))
+    return {"claims": len(counted),
+            "alone": {name: sum(1 for r in counted if r["proved_alone"].get(name)) for name in names},
+            "together": sum(1 for r in counted if r["verdict"] == str(Verdict.PROVED))}
 
 
-def json_report(results, *, settings, seconds, unchecked=0):
+def versions(chosen=()):
+    found = {"claimcheck": __version__, "sympy": sympy.__version__, "mpmath": mpmath.__version__,
+             "hypothesis": hypothesis.__version__, "python": platform.python_version()}
+    if "maxima" in chosen:
+        found["maxima"] = backends.BACKENDS["maxima"].version()
+    return found
+
+
+def json_report(results, *, settings, seconds, unchecked=0, notice=None):
     return {
         "version": __version__,
         "run": {"seed": settings.seed, "samples": settings.samples, "timeout": settings.timeout,
-                "seconds": round(seconds, 2), "versions": versions(), "unchecked_statements": unchecked},
+                "backends": list(settings.backends), "notice": notice,
+                "seconds": round(seconds, 2), "versions": versions(settings.backends), "unchecked_statements": unchecked},
         "claims": results,
         "summary": summary(results),
     }

@@ -16,6 +16,7 @@ from collections import deque
 from multiprocessing.connection import wait
 
 from checks import all_kinds
+from harness.backends import WorkerSlots
 from harness.engine import Engine, Settings
 from harness.errors import SpecError
 from harness.jet import evaluate_all
@@ -44,7 +45,7 @@ def check_claim(claim, settings: Settings) -> Outcome:
         return Outcome.error(f"{type(exc).__name__}: {exc} (at {os.path.basename(frame.filename)}:{frame.lineno})")
 
 
-def record(claim, outcome: Outcome, seconds: float) -> dict:
+def record(claim, outcome: Outcome, seconds: float, backends=()) -> dict:
     """One claim's entry in the JSON report."""
     return {
         "id": claim.global_id,
@@ -61,6 +62,7 @@ def record(claim, outcome: Outcome, seconds: float) -> dict:
         "corrects": f"{claim.problem.stem}/{claim.corrects}" if claim.corrects else None,
         "steps": [p.as_dict() for p in outcome.parts] if outcome.parts else None,
         "failing_step": outcome.failing_part,
+        "proved_alone": outcome.proved_alone(backends),
         "counterexample": outcome.counterexample,
         "detail": outcome.detail,
         "seconds": round(seconds, 3),
@@ -72,7 +74,7 @@ def _worker(connection, claim, settings):
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
     start = time.perf_counter()
     try:
-        result = record(claim, check_claim(claim, settings), time.perf_counter() - start)
+        result = record(claim, check_claim(claim, settings), time.perf_counter() - start, settings.backends)
     except BaseException as exc:  # even a failure to build the record must reach the parent
         result = record(claim, Outcome.error(f"{type(exc).__name__}: {exc}"), time.perf_counter() - start)
     connection.send(result)
@@ -83,42 +85,60 @@ def run_claims(claims, settings: Settings, jobs: int = 1, on_done=None) -> list[
     """Results in the order of `claims`. on_done(result) is called as each claim finishes."""
     context = multiprocessing.get_context("fork")
     pending = deque(enumerate(claims))
-    running = {}  # connection -> (index, claim, process, started)
+    jobs = max(1, jobs)
+    free_slots = list(range(jobs))
+    running = {}  # connection -> (index, claim, process, started, slot)
     results = [None] * len(claims)
+    slots = WorkerSlots(settings.backends, jobs)
 
     def finish(index, result):
         results[index] = result
         if on_done:
             on_done(result)
 
-    while pending or running:
-        while pending and len(running) < max(1, jobs):
-            index, claim = pending.popleft()
-            receiver, sender = context.Pipe(duplex=False)
-            process = context.Process(target=_worker, args=(sender, claim, settings), daemon=True)
-            process.start()
-            sender.close()
-            running[receiver] = (index, claim, process, time.perf_counter())
-        now = time.perf_counter()
-        next_deadline = min(started + settings.timeout for _, _, _, started in running.values())
-        for connection in wait(list(running), timeout=max(0.0, next_deadline - now)):
-            index, claim, process, started = running.pop(connection)
-            try:
-                result = connection.recv()
-            except (EOFError, OSError):
-                process.join()
-                result = record(claim, Outcome.error(f"the worker died (exit code {process.exitcode})"),
-                                time.perf_counter() - started)
-            connection.close()
-            process.join()
-            finish(index, result)
-        now = time.perf_counter()
-        for connection, (index, claim, process, started) in list(running.items()):
-            if now - started >= settings.timeout:
-                process.kill()
-                process.join()
+    def release(slot, clean):
+        slots.returned(slot, clean)
+        free_slots.append(slot)
+
+    try:
+        while pending or running:
+            while pending and free_slots:
+                index, claim = pending.popleft()
+                slot = free_slots.pop()
+                receiver, sender = context.Pipe(duplex=False)
+                slots.lend(slot)
+                process = context.Process(target=_worker, args=(sender, claim, settings), daemon=True)
+                process.start()
+                sender.close()
+                running[receiver] = (index, claim, process, time.perf_counter(), slot)
+            now = time.perf_counter()
+            next_deadline = min(started + settings.timeout for _, _, _, started, _ in running.values())
+            for connection in wait(list(running), timeout=max(0.0, next_deadline - now)):
+                index, claim, process, started, slot = running.pop(connection)
+                try:
+                    result = connection.recv()
+                    clean = True
+                except (EOFError, OSError):
+                    process.join()
+                    result = record(claim, Outcome.error(f"the worker died (exit code {process.exitcode})"),
+                                    time.perf_counter() - started)
+                    clean = False
                 connection.close()
-                del running[connection]
-                outcome = Outcome(Verdict.INCONCLUSIVE, f"timed out after {settings.timeout:g} s")
-                finish(index, record(claim, outcome, now - started))
+                process.join()
+                release(slot, clean)
+                finish(index, result)
+            now = time.perf_counter()
+            for connection, (index, claim, process, started, slot) in list(running.items()):
+                if now - started >= settings.timeout:
+                    process.kill()
+                    process.join()
+                    connection.close()
+                    del running[connection]
+                    release(slot, clean=False)
+                    outcome = Outcome(Verdict.INCONCLUSIVE, f"timed out after {settings.timeout:g} s")
+                    finish(index, record(claim, outcome, now - started))
+    finally:
+        for _, _, process, _, _ in running.values():
+            process.kill()
+        slots.close()
     return results

@@ -92,7 +92,20 @@ def _classify(value):
     return None
 
 
+def _residue(verdict, value):
+    """The nonzero constant a difference reduced to, for the report."""
+    return str(value)[:500] if verdict == "nonzero" else None
+
+
 QUICK_STRATEGIES = ("expand", "cancel")
+
+
+def prove(difference, where, *, budget, per_strategy, quick=False) -> SymbolicResult:
+    """The backend's entry point: `where` conditions become symbol assumptions, then the ladder
+    (quick: the cheap strategies only, integrals unevaluated)."""
+    stronger = assumptions_from(where, difference.free_symbols)
+    return prove_zero(difference.xreplace(stronger), budget=budget, per_strategy=per_strategy,
+                      strategies=QUICK_STRATEGIES if quick else None)
 
 
 def prove_zero(difference, *, budget, per_strategy, strategies=None) -> SymbolicResult:
@@ -108,7 +121,8 @@ def prove_zero(difference, *, budget, per_strategy, strategies=None) -> Symbolic
             last = difference.doit() if unevaluated else difference
         verdict = _classify(last)
         if verdict:
-            return SymbolicResult(verdict, "doit" if unevaluated else "as written", time.process_time() - start)
+            return SymbolicResult(verdict, "doit" if unevaluated else "as written", time.process_time() - start,
+                                  residue=_residue(verdict, last))
     except StrategyTimeout:
         pass
     except Exception:  # a SymPy failure on one step is only a failed strategy
@@ -128,7 +142,7 @@ def prove_zero(difference, *, budget, per_strategy, strategies=None) -> Symbolic
             continue
         verdict = _classify(value)
         if verdict:
-            return SymbolicResult(verdict, name, time.process_time() - start)
+            return SymbolicResult(verdict, name, time.process_time() - start, residue=_residue(verdict, value))
     return SymbolicResult("unknown", None, time.process_time() - start)
 
 

@@ -35,11 +35,12 @@ class Part:
     counterexample: dict | None = None
     symbolic: list = field(default_factory=list)  # per backend: result, strategy, seconds
     valid_samples: int = 0
+    proved_by: list | None = None  # an equality: the backends that reduced it to 0 (None: not an equality)
 
     def as_dict(self):
         return {"label": self.label, "verdict": str(self.verdict), "detail": self.detail,
                 "counterexample": self.counterexample, "symbolic": self.symbolic,
-                "valid_samples": self.valid_samples}
+                "valid_samples": self.valid_samples, "proved_by": self.proved_by}
 
 
 @dataclass
@@ -61,6 +62,15 @@ class Outcome:
         verdict = Verdict.PROVED if all(p.verdict == Verdict.PROVED for p in parts) else Verdict.NUMERIC
         details = "; ".join(f"{p.label}: {p.detail}" for p in parts) if len(parts) > 1 else (parts[0].detail if parts else "")
         return cls(verdict, details, None, parts)
+
+    def proved_alone(self, backends):
+        """Per backend: would it alone have proved this claim (each equality reduced to 0 by it, and
+        the claim proved)? None when the claim has no equality for a backend to prove."""
+        equalities = [p for p in self.parts if p.proved_by is not None]
+        if not equalities:
+            return None
+        proved = self.verdict == Verdict.PROVED
+        return {b: proved and all(b in p.proved_by for p in equalities) for b in backends}
 
     @classmethod
     def error(cls, detail):
