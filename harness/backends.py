@@ -2,9 +2,10 @@
 
 A backend proves one difference zero within a budget (`prove`); this module
 proves groups of differences with any of them and knows which are installed.
-Each backend keeps its budget in its own clock: SymPy runs in the worker, so
-its time is the worker's CPU time (load does not change verdicts); Maxima runs
-in its own process, so its time is the wall time the worker waits for it.
+Each backend keeps its budget in its own clock, CPU time in both, so that load
+does not change verdicts: SymPy's is the worker's CPU time; Maxima's is the CPU
+time of its process (at least half the wall time of each request, so that one
+which waits without computing is cut too).
 """
 
 from __future__ import annotations
@@ -35,7 +36,7 @@ class Backend:
 BACKENDS = {
     "sympy": Backend("sympy", "SymPy", symbolic.prove, time.process_time, tuple(n for n, _ in symbolic.STRATEGIES),
                      lambda: True, lambda: symbolic.sp.__version__),
-    "maxima": Backend("maxima", "Maxima", maxima.prove, time.perf_counter, tuple(n for n, _ in maxima.STRATEGIES),
+    "maxima": Backend("maxima", "Maxima", maxima.prove, lambda: maxima.session().charged, tuple(n for n, _ in maxima.STRATEGIES),
                       maxima.available, maxima.version),
 }
 CHOICES = ("sympy", "maxima", "both")

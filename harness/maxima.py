@@ -59,7 +59,7 @@ class MaximaUnavailable(MaximaError):
 
 
 class MaximaTimeout(MaximaError):
-    """A request ran over its deadline; the process was killed."""
+    """A request ran over its time limit; the process was killed."""
 
 
 class MaximaCrashed(MaximaError):
@@ -537,6 +537,8 @@ cc_end() := if member(concat(cc_ctx_, cc_ctx_n), contexts) then killcontext(conc
 """
 
 RESULT_TAG = "@@CC-RESULT@@"
+WALL_PER_CPU = 2.0  # a request is cut at its limit in Maxima's CPU time, or at twice the limit in wall time
+POLL = 0.1          # seconds between looks at Maxima's CPU time while it computes
 
 
 @dataclass
@@ -555,6 +557,40 @@ class _Process:
     selector: selectors.BaseSelector
     buffer: bytearray = field(default_factory=bytearray)
     borrower: int | None = None  # the forked worker using a lent process, if not its owner
+    pids: list = field(default_factory=list)  # the processes of its group, whose CPU time is its time
+
+    def cpu(self):
+        return sum(_cpu_of(pid) for pid in self.pids or [self.popen.pid])
+
+
+_TICK = os.sysconf("SC_CLK_TCK")
+
+
+def _stat(pid):
+    with open(f"/proc/{pid}/stat", "rb") as f:
+        return f.read().rsplit(b")", 1)[1].split()  # fields from the state on: the name may hold spaces
+
+
+def _cpu_of(pid):
+    """User + system CPU seconds of one process (0 once it is gone)."""
+    try:
+        fields = _stat(pid)
+        return (int(fields[11]) + int(fields[12])) / _TICK
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
+def _group(pgid):
+    """The processes of Maxima's process group: the Lisp image, and a wrapper script if there is one."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                if int(_stat(entry)[2]) == pgid:
+                    pids.append(int(entry))
+            except (OSError, IndexError, ValueError):
+                pass
+    return pids
 
 
 def _selector(popen):
@@ -573,8 +609,8 @@ class MaximaSession:
     worker at a time, and checks it with settle() after each worker.
     """
 
-    def __init__(self, binary=BINARY, start_timeout=30.0, lend=False):
-        self.binary = binary
+    def __init__(self, binary=None, start_timeout=30.0, lend=False):
+        self.binary = binary or BINARY
         self.start_timeout = start_timeout
         self.lend = lend
         self._proc: _Process | None = None
@@ -582,6 +618,7 @@ class MaximaSession:
         self.generation = 0      # incremented at every (re)start: state kept in Maxima is gone
         self.restarts = 0
         self.last_error: str | None = None
+        self.charged = 0.0       # seconds charged to requests so far: the clock of the backend's budgets
 
     # lifecycle -------------------------------------------------------------------------
 
@@ -623,13 +660,14 @@ class MaximaSession:
         except MaximaError:
             self._kill()
             raise
+        self._proc.pids = _group(popen.pid)
 
     def _ensure(self):
         p = self._proc
         if p is not None and p.owner != os.getpid():
             if self.lend and p.borrower != os.getpid():
                 # Borrowed through fork: our own selector (an inherited epoll is shared) and buffer.
-                self._proc = _Process(p.popen, p.owner, _selector(p.popen), borrower=os.getpid())
+                self._proc = _Process(p.popen, p.owner, _selector(p.popen), borrower=os.getpid(), pids=p.pids)
             elif not self.lend:
                 self._forget()
         if self._proc is not None and not self.alive():
@@ -732,8 +770,14 @@ class MaximaSession:
         text = (f'printf(true, "~%{begin}~%")$\n{code}\n'
                 f'printf(true, "~%{end}~%")$\n')
         p = self._proc
-        start = time.monotonic()
-        deadline = start + max(0.05, timeout)
+        start, cpu_start = time.monotonic(), p.cpu()
+        timeout = max(0.05, timeout)
+
+        def charge():
+            """Maxima's CPU time, so that load does not change verdicts; but at least half the wall
+            time, so that a request which waits without computing is cut too."""
+            return max(p.cpu() - cpu_start, (time.monotonic() - start) / WALL_PER_CPU)
+
         try:
             p.popen.stdin.write(text.encode())
             p.popen.stdin.flush()
@@ -746,10 +790,10 @@ class MaximaSession:
                 raw = bytes(p.buffer[:idx])
                 del p.buffer[:idx + len(marker)]
                 break
-            left = deadline - time.monotonic()
-            if left <= 0:
+            if charge() >= timeout:
+                self.charged += charge()
                 raise MaximaTimeout(f"no answer within {timeout:.3g} s")
-            events = p.selector.select(left)
+            events = p.selector.select(min(POLL, timeout * WALL_PER_CPU))
             if not events:
                 continue
             try:
@@ -757,14 +801,17 @@ class MaximaSession:
             except BlockingIOError:
                 continue
             except OSError as exc:
+                self.charged += charge()
                 raise MaximaCrashed(f"cannot read from maxima: {exc}") from None
             if not chunk:
+                self.charged += charge()
                 p.popen.poll()
                 raise MaximaCrashed(f"maxima exited (status {p.popen.returncode})")
             p.buffer.extend(chunk)
             if len(p.buffer) > 64 << 20:
                 raise MaximaCrashed("maxima printed more than 64 MB")
-        seconds = time.monotonic() - start
+        seconds = charge()
+        self.charged += seconds
         out = raw.decode("utf-8", errors="replace")
         b = out.find(begin)
         if b < 0:
@@ -825,7 +872,7 @@ def shutdown():
 
 
 def available() -> bool:
-    """Is there a maxima binary?"""
+    """Is there a maxima binary? (CLAIMCHECK_MAXIMA names another one.)"""
     return shutil.which(BINARY) is not None
 
 
@@ -889,8 +936,9 @@ def prove_zero(difference, *, budget, per_strategy, assumptions=(), strategies=N
     strategies: names from STRATEGIES to try (default all); with a subset, integrals,
     sums and limits are not evaluated.
     """
-    start = time.perf_counter()
-    elapsed = lambda: time.perf_counter() - start
+    maxima = maxima or session()
+    start = maxima.charged
+    elapsed = lambda: maxima.charged - start  # the seconds charged to this proof's requests
 
     def result(verdict, strategy=None, residue=None):
         return SymbolicResult(verdict, strategy, elapsed(), backend=BACKEND, residue=residue)
@@ -908,7 +956,6 @@ def prove_zero(difference, *, budget, per_strategy, assumptions=(), strategies=N
         return result("unknown", residue=f"not translated: {exc}")
     except Exception as exc:  # a SymPy failure while inspecting the expression
         return result("unknown", residue=f"not translated: {type(exc).__name__}: {exc}")
-    maxima = maxima or session()
     notes = []
     context = "cc_begin()$\n" + "".join(f"errcatch({s})$\n" for s in setup)
 

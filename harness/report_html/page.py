@@ -10,6 +10,8 @@ from pathlib import Path
 import jinja2
 from markupsafe import Markup, escape
 
+from harness.backends import title
+from harness.reports import proof_rates
 from harness.verdicts import Verdict
 
 VERDICTS = [str(v) for v in Verdict]
@@ -197,6 +199,24 @@ def _chart(chapters, width=720):
     return {"width": width, "height": height, "bar": bar, "rows": rows, "legend": legend, "label_width": label_width}
 
 
+def _rates(claims, summary):
+    """The proof-rate table: each backend alone, then together (None when nothing had an equality)."""
+    rates = summary.get("proof_rates") or proof_rates(claims)
+    if not rates or not rates.get("claims"):
+        return None
+    rows = [{"label": f"{title(name)} alone", "proved": n} for name, n in (rates.get("alone") or {}).items()]
+    if len(rows) != 1:  # with one backend, "together" is the same number again
+        rows.append({"label": "together", "proved": rates.get("together", 0)})
+    for row in rows:
+        row["percent"] = f"{100 * row['proved'] / rates['claims']:.1f}%"
+    return {"claims": rates["claims"], "rows": rows}
+
+
+def _natural(text):
+    """'1.9' before '1.10': digit runs compare as numbers."""
+    return [(0, int(part)) if part.isdigit() else (1, part) for part in re.split(r"(\d+)", text)]
+
+
 def context(report):
     claims = report.get("claims") or []
     run = report.get("run") or {}
@@ -220,7 +240,7 @@ def context(report):
             problems[key] = {"file": key, "stem": claim["id"].split("/", 1)[0], "source": source,
                              "title": claim.get("title") or "", "cards": []}
         problems[key]["cards"].append(_card(claim, corrected_by))
-    problem_list = list(problems.values())
+    problem_list = sorted(problems.values(), key=lambda p: (_chapter_key(p["source"]), _natural(p["stem"])))
     for problem in problem_list:
         problem["counts"] = {v: sum(1 for c in problem["cards"] if c["verdict"] == v) for v in VERDICTS}
         problem["mismatches"] = sum(1 for c in problem["cards"] if not c["ok"])
@@ -241,6 +261,7 @@ def context(report):
         "versions": [(label, versions[key]) for key, label in VERSION_KEYS if versions.get(key)]
         + [(key, value) for key, value in versions.items() if key not in dict(VERSION_KEYS)],
         "problems": problem_list, "chart": _chart(chapter_list), "chapters": chapter_list,
+        "rates": _rates(claims, summary),
         "kinds": sorted({c.get("kind", "") for c in claims}),
         "report_version": report.get("version"),
     }
