@@ -120,9 +120,11 @@ def _print_summary(results, totals, seconds, notice=None):
     out.print(f"errata confirmed: {totals['errata_confirmed']}")
     rates = totals.get("proof_rates")
     if rates and rates["claims"]:
-        shown = ", ".join(f"{backends.title(name)} alone {n}" for name, n in rates["alone"].items())
-        out.print(f"proof rate of the {rates['claims']} claims expected to hold with an equality to prove: "
-                  f"{shown}, together {rates['together']}")
+        shown = [f"{backends.title(name)} alone {n}" for name, n in rates["alone"].items()]
+        if len(shown) > 1:
+            shown.append(f"together {rates['together']}")
+        out.print(f"proved, of the {rates['claims']} claims expected to hold that have an equality to prove: "
+                  + ", ".join(shown))
     if notice:
         out.print(f"note: {notice}")
 

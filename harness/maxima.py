@@ -529,6 +529,12 @@ cc_safe1(e) := if mapatom(e) then not (symbolp(e) and featurep(e, complex))
   else if op(e) = log then (cc_safe1(part(e, 1)) and cc_positive(part(e, 1)))
   else if member(op(e), cc_unsafe_ops) then false
   else every(cc_safe1, args(e))$
+cc_real(e) := block([inflag: true], cc_real1(e))$
+cc_real1(e) := if mapatom(e) then (not symbolp(e) or constantp(e) or featurep(e, real) or featurep(e, integer))
+  else if op(e) = "^" then
+    (cc_real1(part(e, 1)) and cc_real1(part(e, 2)) and (integerp(part(e, 2)) or integerp(2*part(e, 2))))
+  else if op(e) = log or (member(op(e), cc_unsafe_ops) and not member(op(e), [abs, signum])) then false
+  else every(cc_real1, args(e))$
 cc_sign(z) := if z = 0 then 0 else z/abs(z)$
 cc_show(r) := block([s: string(r)], if slength(s) > 2000 then concat(substring(s, 1, 2000), " ...") else s)$
 cc_ctx_n: 0$
@@ -897,7 +903,8 @@ def version() -> str | None:
 
 # (name, Maxima expression of cc_e); cc_skip means "not applicable here". The branch-choosing ones (radcan, logcontract) run
 # only when cc_safe(cc_e) holds: every non-integer power has a base Maxima knows to be
-# positive, every log a positive argument, no inverse function, no complex symbol.
+# positive, every log a positive argument, no inverse function, no complex symbol;
+# factor-real only when cc_real(cc_e) holds (see there).
 STRATEGIES = (
     ("ratsimp", "ratsimp(cc_e)"),
     ("trigsimp", "trigsimp(ratsimp(cc_e))"),
@@ -910,6 +917,12 @@ STRATEGIES = (
     ("algebraic", "ev(fullratsimp(cc_e), algebraic: true)"),
     ("rectform", "trigsimp(ratsimp(rectform(cc_e)))"),
     ("factor", "factor(cc_e)"),
+    # sqrt(u^2) = abs(u), decided by the assumptions: sound only when every symbol is real and every
+    # root a square root (domain: real would take (-8)^(1/3) as -2, SymPy's principal root is not)
+    ("factor-real", "if cc_real(cc_e) then ratsimp(ev(scanmap(factor, cc_e), domain: real)) else cc_skip"),
+    # and then radicands polynomial in sin and cos made canonical (cc_real excludes inverse functions)
+    ("factor-real-trigreduce",
+     "if cc_real(cc_e) then ratsimp(trigreduce(ev(scanmap(factor, cc_e), domain: real))) else cc_skip"),
     ("radcan", "if cc_safe(cc_e) then radcan(cc_e) else cc_skip"),
     ("logcontract", "if cc_safe(cc_e) then ratsimp(radcan(logcontract(cc_e))) else cc_skip"),
     ("exponentialize-radcan", "block([cc_x: exponentialize(cc_e)], if cc_safe(cc_x) then radcan(cc_x) else cc_skip)"),

@@ -4,12 +4,13 @@ that crashes, hangs or prints garbage costs (the claim it happens in, and nothin
 from pathlib import Path
 
 import pytest
+import yaml
 
 from conftest import load_case_file
 from harness import backends, maxima
 from harness.engine import Settings
 from harness.runner import run_claims
-from harness.spec import load_problem
+from harness.spec import load_library, load_problem
 from harness.symbolic import SymbolicResult
 
 HERE = Path(__file__).parent
@@ -103,3 +104,34 @@ def test_choosing_backends(monkeypatch):
     with pytest.raises(backends.BackendUnavailable, match="Maxima backend is not installed"):
         backends.choose("maxima")
     assert backends.choose("sympy") == ("sympy",)
+
+
+SPLIT = yaml.safe_load((HERE / "split-claims.yaml").read_text(encoding="utf-8"))
+
+
+@pytest.fixture(scope="module")
+def library_claims():
+    problems, errors = load_library([HERE.parent / "problems"])
+    assert not errors
+    return {c.global_id: c for p in problems for c in p.claims}
+
+
+@needs_maxima
+@pytest.mark.parametrize("case", SPLIT["claims"], ids=[c["id"] for c in SPLIT["claims"]])
+def test_a_claim_that_one_backend_alone_proves(case, library_claims):
+    claim = library_claims[case["id"]]
+    other = {"sympy": "maxima", "maxima": "sympy"}[case["proves"]]
+    alone = {name: run_claims([claim], Settings(timeout=SPLIT["timeout"], backends=(name,)))[0]
+             for name in (case["proves"], other)}
+    assert alone[case["proves"]]["verdict"] == "proved", alone[case["proves"]]
+    assert alone[other]["verdict"] != "proved" and alone[other]["ok"], alone[other]  # numeric: true, unproved
+    (both,) = run_claims([claim], Settings(timeout=SPLIT["timeout"], backends=("sympy", "maxima")))
+    assert both["verdict"] == "proved" and both["proved_alone"] == {case["proves"]: True, other: False}
+
+
+def test_the_readme_lists_the_split_claims():
+    readme = (HERE.parent / "README.md").read_text(encoding="utf-8")
+    section = readme.split("## Backends", 1)[1].split("\n## ", 1)[0]
+    for case in SPLIT["claims"]:
+        assert f"`{case['id']}`" in section, f"README's Backends section must list {case['id']}"
+    assert len(SPLIT["claims"]) >= 5, "the issue asks for at least 5 such claims"

@@ -113,9 +113,10 @@ claims:
       Checked on the integrands: dtheta/sqrt(alpha - (b - a cos theta)^2/sin^2 theta - beta cos theta) =
       sin theta dtheta/sqrt((1 - u^2)(alpha - beta u) - (b - a u)^2) at u = cos theta, 0 < theta < pi. Since du = -sin theta dtheta,
       the printed form takes the root of the other sign (u' = +-sqrt(...)), as Goldstein's (5.63) does.
-      Stays numeric: SymPy does not pull sin theta out of sqrt(sin^2 theta X) for a radicand X of unknown sign
-      (true for sin theta > 0 on the principal branch); u-radicand proves the radicands equal.
+      SymPy does not pull sin theta out of sqrt(sin^2 theta X) for a radicand X of unknown sign
+      (true for sin theta > 0 on the principal branch); Maxima does. u-radicand proves the radicands equal.
     given: {u: "cos(theta)"}
+    where: ["sin(theta) > 0"]
     lhs: "1/sqrt(alpha - (b - a*cos(theta))**2/sin(theta)**2 - beta*cos(theta))"
     rhs: "sin(theta)/sqrt((1 - u**2)*(alpha - beta*u) - (b - a*u)**2)"
   - id: u-radicand
