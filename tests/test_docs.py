@@ -13,11 +13,13 @@ def readme_commands():
 def test_ci_runs_the_readme_test_command():
     test_command = "pip install -e '.[test]' && python -m pytest"
     assert test_command in readme_commands()
-    assert test_command in (ROOT / ".ci" / "run").read_text()
+    ci = (ROOT / ".ci" / "run").read_text()
+    assert test_command in ci and "bash .ci/system-packages maxima chromium" in ci
 
 
-def test_readme_main_command_runs_the_library():
-    assert any(c.startswith("pip install -e . && claimcheck run problems/") for c in readme_commands())
+def test_readme_main_command_installs_maxima_and_runs_the_library():
+    assert any(c.startswith("bash .ci/system-packages maxima && pip install -e . && claimcheck run problems/")
+               for c in readme_commands())
 
 
 def test_readme_example_is_the_library_file():
