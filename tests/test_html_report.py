@@ -430,3 +430,30 @@ def test_the_page_in_a_headless_browser(report, tmp_path):
         assert page.console_errors() == []
         assert page.requests() == [page_path.resolve().as_uri()], "the page loads nothing else"
     assert (tmp_path / "report.png").stat().st_size > 10_000
+
+
+def test_page_shows_proof_rates_the_backend_notice_and_conflicts(report):
+    alone = {"binomial": {"sympy": True, "maxima": False}, "rotation": {"sympy": True, "maxima": True},
+             "eom-corrected": {"sympy": False, "maxima": True}}
+    for claim in report["claims"]:
+        claim["proved_alone"] = alone.get(claim["id"].split("/")[1])
+    report["summary"] = reports.summary(report["claims"])
+    assert report["summary"]["proof_rates"] == {"claims": 3, "alone": {"sympy": 2, "maxima": 2}, "together": 3}
+    page = Page(render_html(report))
+    rates = Page.text(page.ids["proof-rates"])
+    for row in ("SymPy alone 2 / 3 66.7%", "Maxima alone 2 / 3 66.7%", "together 3 / 3 100.0%"):
+        assert row in rates, rates
+    assert "1 claim in conflict" in Page.text(page.ids["conflicts"])
+    assert "backend-notice" not in page.ids
+    notice = "Maxima is not installed: the claims were checked with SymPy alone"
+    alone_run = Page(render_html({**report, "run": {**report["run"], "notice": notice}}))
+    assert Page.text(alone_run.ids["backend-notice"]) == notice
+
+
+def test_problems_are_in_natural_order(report):
+    first = dict(report["claims"][0])
+    claims = []
+    for stem in ("1.10-later", "1.9-earlier", "notes-1.2-notes"):
+        claims.append({**first, "id": f"{stem}/c", "file": f"problems/x/{stem}.yaml"})
+    page = render_html({**report, "claims": claims, "summary": reports.summary(claims)})
+    assert page.index("file-1.9-earlier") < page.index("file-1.10-later") < page.index("file-notes-1.2-notes")
