@@ -75,9 +75,7 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
     except backends.BackendUnavailable as exc:
         err.print(Text(f"error: {exc}", style="red"), soft_wrap=True)
         sys.exit(SPEC_ERROR)
-    notice = backends.notice(chosen) if backend == "both" else None
-    if notice:
-        err.print(Text(f"note: {notice}", style="yellow"), soft_wrap=True)
+    notice = backends.notice(chosen) if backend == "both" else None  # said once, with the summary
     problems = _load(paths)
     claims = _select(problems, pattern, kind)
     settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=chosen)
@@ -124,9 +122,9 @@ def _print_summary(results, totals, seconds, notice=None):
         if len(shown) > 1:
             shown.append(f"together {rates['together']}")
         out.print(f"proved, of the {rates['claims']} claims expected to hold that have an equality to prove: "
-                  + ", ".join(shown))
+                  + ", ".join(shown), soft_wrap=True)
     if notice:
-        out.print(f"note: {notice}")
+        out.print(f"note: {notice}", soft_wrap=True)
 
 
 @main.command()

@@ -34,6 +34,13 @@ def test_run_exits_0_on_the_library_and_writes_reports(tmp_path):
     assert kinds == set(all_kinds()), "problems/ must hold a claim of every kind"
     suites = ET.parse(tmp_path / "r.xml").getroot()
     assert int(suites.get("tests")) == summary["total"] and suites.get("failures") == "0"
+    # the proof rate of each backend alone and of the backends together, over the whole library
+    from harness import maxima
+    assert report["run"]["backends"] == (["sympy", "maxima"] if maxima.available() else ["sympy"])
+    rates = summary["proof_rates"]
+    assert rates["claims"] > 400 and set(rates["alone"]) == set(report["run"]["backends"])
+    assert all(n <= rates["together"] <= rates["claims"] for n in rates["alone"].values())
+    assert "proved, of the" in result.stdout and "SymPy alone" in result.stdout
 
 
 def test_run_exits_1_on_a_mismatch_and_reports_it(tmp_path):
@@ -56,6 +63,20 @@ def test_selection_by_pattern_and_kind(tmp_path):
     claimcheck("run", "problems", "-k", "9.2-phase-space-rotation/f1", "--json", str(out))
     ids = [c["id"] for c in json.loads(out.read_text())["claims"]]
     assert "9.2-phase-space-rotation/f1" in ids and all(i.startswith("9.2-phase-space-rotation/f1") for i in ids)
+
+
+def test_without_maxima_the_run_says_once_that_sympy_ran_alone(tmp_path):
+    import os
+    env = {**os.environ, "CLAIMCHECK_MAXIMA": "no-such-maxima"}
+    run = lambda *args: subprocess.run([sys.executable, "-m", "harness.cli", "run", "tests/runs/mismatch.yaml", *args],
+                                       capture_output=True, text=True, cwd=ROOT, timeout=600, env=env)
+    result = run("--json", str(tmp_path / "r.json"))
+    notice = "Maxima is not installed: the claims were checked with SymPy alone"
+    assert (result.stdout + result.stderr).count(notice) == 1, result.stdout + result.stderr
+    report = json.loads((tmp_path / "r.json").read_text())
+    assert report["run"]["notice"] == notice and report["run"]["backends"] == ["sympy"]
+    asked = run("--backend", "maxima")
+    assert asked.returncode == 2 and "the Maxima backend is not installed" in asked.stderr
 
 
 def test_bad_usage_exits_2():
