@@ -33,10 +33,38 @@ def pytest_addoption(parser):
                     help="seed of the sampler (default 0; the same seed gives the same verdicts)")
     group.addoption("--claim-timeout", type=float, default=60.0, metavar="S",
                     help="seconds per claim (default 60); a claim that runs over is inconclusive")
+    group.addoption("--claim-backend", choices=("sympy", "maxima", "both"), default="both",
+                    help="the computer algebra (default both: every installed backend)")
+
+
+_SLOTS, _BACKENDS = pytest.StashKey(), pytest.StashKey()
 
 
 def pytest_configure(config):
     config.pluginmanager.register(VerdictTally(), "claimcheck-tally")
+    from harness import backends
+    try:  # --claim-backend as backend names; a named backend that is not installed is a usage error
+        config.stash[_BACKENDS] = backends.choose(config.getoption("claim_backend"))
+    except backends.BackendUnavailable as exc:
+        raise pytest.UsageError(str(exc)) from None
+
+
+def _backends(config):
+    return config.stash[_BACKENDS]
+
+
+def _slots(config, settings):
+    """One Maxima for the whole session (per xdist worker), as `claimcheck run` keeps one per job slot."""
+    if _SLOTS not in config.stash:
+        from harness.backends import WorkerSlots
+        config.stash[_SLOTS] = WorkerSlots(settings.backends, 1)
+    return config.stash[_SLOTS]
+
+
+def pytest_unconfigure(config):
+    slots = config.stash.get(_SLOTS, None)
+    if slots is not None:
+        slots.close()
 
 
 def _explicit_paths(config):
@@ -115,8 +143,8 @@ class ClaimItem(pytest.Item):
 
         option = self.config.getoption
         settings = Settings(samples=option("claim_samples"), seed=option("claim_seed"),
-                            timeout=option("claim_timeout"))
-        (result,) = run_claims([self.claim], settings, jobs=1)
+                            timeout=option("claim_timeout"), backends=_backends(self.config))
+        (result,) = run_claims([self.claim], settings, jobs=1, slots=_slots(self.config, settings))
         self.result = result
         self.user_properties.extend([("claim", result["id"]), ("kind", result["kind"]),
                                      ("verdict", result["verdict"]), ("ok", str(result["ok"]).lower()),

@@ -81,15 +81,20 @@ def _worker(connection, claim, settings):
     connection.close()
 
 
-def run_claims(claims, settings: Settings, jobs: int = 1, on_done=None) -> list[dict]:
-    """Results in the order of `claims`. on_done(result) is called as each claim finishes."""
+def run_claims(claims, settings: Settings, jobs: int = 1, on_done=None, slots: WorkerSlots | None = None) -> list[dict]:
+    """Results in the order of `claims`. on_done(result) is called as each claim finishes.
+
+    slots: backend processes kept by the caller across calls (at least `jobs` of them); by default
+    the run starts its own and stops them at the end.
+    """
     context = multiprocessing.get_context("fork")
     pending = deque(enumerate(claims))
     jobs = max(1, jobs)
     free_slots = list(range(jobs))
     running = {}  # connection -> (index, claim, process, started, slot)
     results = [None] * len(claims)
-    slots = WorkerSlots(settings.backends, jobs)
+    owned = slots is None
+    slots = WorkerSlots(settings.backends, jobs) if owned else slots
 
     def finish(index, result):
         results[index] = result
@@ -138,7 +143,9 @@ def run_claims(claims, settings: Settings, jobs: int = 1, on_done=None) -> list[
                     outcome = Outcome(Verdict.INCONCLUSIVE, f"timed out after {settings.timeout:g} s")
                     finish(index, record(claim, outcome, now - started))
     finally:
-        for _, _, process, _, _ in running.values():
+        for _, _, process, _, slot in running.values():
             process.kill()
-        slots.close()
+            slots.returned(slot, clean=False)
+        if owned:
+            slots.close()
     return results

@@ -171,3 +171,18 @@ def test_the_project_tests_collect_no_claims():
                             cwd=ROOT, timeout=300)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
     assert not [line for line in result.stdout.splitlines() if ".yaml::" in line or ".yml::" in line]
+
+
+@pytest.mark.skipif(not __import__("harness.maxima").maxima.available(), reason="maxima is not installed")
+def test_one_maxima_serves_the_whole_session(project, tmp_path):
+    import os
+    log = tmp_path / "starts.log"
+    env = {**os.environ, "CLAIMCHECK_MAXIMA": str(HERE / "fake_maxima.py"), "FAKE_MAXIMA_LOG": str(log)}
+    result = subprocess.run([sys.executable, "-m", "pytest", "-p", "no:randomly", "--claim-samples", "30", "problems"],
+                            capture_output=True, text=True, cwd=project, timeout=600, env=env)
+    assert "2 failed, 3 passed" in result.stdout, result.stdout
+    assert len(log.read_text().split()) == 1, "5 claims in one session must share one Maxima process"
+    result = subprocess.run([sys.executable, "-m", "pytest", "-p", "no:randomly", "--claim-backend", "maxima",
+                             "problems"], capture_output=True, text=True, cwd=project, timeout=600,
+                            env={**env, "CLAIMCHECK_MAXIMA": "no-such-maxima"})
+    assert result.returncode == 4 and "the Maxima backend is not installed" in result.stdout + result.stderr
