@@ -12,3 +12,18 @@ claims:
   - id: 10.13-action-linear-potential/closed-loop
     proves: sympy
     why: "the integral of sqrt(E - F|x|) over [-E/F, E/F]: Maxima's integrate leaves it unevaluated"
+  - id: 3.31-inverse-cube-scattering/s-root
+    proves: maxima
+    why: "sqrt((1 - x)^2 ...) = (1 - x) ... needs x < 1, a `where` SymPy cannot use (factor-real)"
+  - id: 3.31-inverse-cube-scattering/sigma-final
+    proves: maxima
+    why: "splitting ((k/2E)(1 - x)^2/(x(2 - x)) + k/2E)^(3/2) into powers needs x < 1 (factor-real)"
+  - id: 3.31-inverse-cube-scattering/theta-integral
+    proves: sympy
+    why: "Maxima evaluates the integral but leaves i (log 4 - 2 log 2) s/r_m, which it does not reduce (logexpand is off)"
+  - id: 3.31-inverse-cube-scattering/s-of-x
+    proves: sympy
+    why: "Maxima leaves nested radicals sqrt((sqrt(2E s^2 + k) - sqrt(2E) s)/sqrt(2E)) uncombined"
+  - id: 3.32-rectangular-well-refraction/cos-half-angle
+    proves: sympy
+    why: "Maxima leaves cos(asin(s/(a n)) - asin(s/a)) unexpanded"
