@@ -49,7 +49,7 @@ def test_the_workflow_tests_checks_uploads_annotates_and_publishes():
     assert "python -m pytest" in runs, "the harness's tests"
     assert "claimcheck run problems/" in runs and "--html reports/html" in runs and "--json reports/results.json" in runs
     assert "--junit reports/junit.xml" in runs and "--junitxml=" in runs
-    assert "apt-get install -y -q maxima ||" in runs, "maxima when available, never a failure"
+    assert "bash .ci/system-packages maxima" in runs, "maxima when available, never a failure"
     assert "claimcheck report reports/results.json --github" in runs, "failing claims are annotated"
     upload = next(s for s in verify if s.get("uses", "").startswith("actions/upload-artifact@"))
     assert upload["if"] == "always()"

@@ -29,10 +29,8 @@ jobs:
           python-version: "3.11"
           cache: pip
 
-      - name: Install Maxima (optional backend)
-        run: |
-          sudo apt-get update -q
-          sudo apt-get install -y -q maxima || echo "maxima is not available; the SymPy backend runs alone"
+      - name: Install Maxima, the second backend (and Chromium for the page's browser test)
+        run: bash .ci/system-packages maxima chromium
 
       - name: Install claimcheck
         run: pip install -e '.[test,lint]'
@@ -62,6 +60,10 @@ jobs:
           print("|---|---|---|---|---|---|---|---|---|---|")
           keys = ["total", "ok", "mismatches", "proved", "numeric", "refuted", "conflict", "inconclusive", "error", "errata_confirmed"]
           print("| " + " | ".join(str(s[k]) for k in keys) + " |")
+          rates = s.get("proof_rates") or {}
+          if rates.get("claims"):
+              alone = ", ".join(f"{name} alone {n}" for name, n in rates["alone"].items())
+              print(f"\nProved, of the {rates['claims']} claims expected to hold with an equality: {alone}, together {rates['together']}")
           EOF
 
       - name: Upload the reports
