@@ -178,7 +178,7 @@ class Engine:
         nonzero = [r for r in proofs.values() if r.result == "nonzero"]
         part = Part(label, Verdict.INCONCLUSIVE, symbolic=[r.as_dict() for r in proofs.values()],
                     valid_samples=found.valid, proved_by=[r.backend for r in zero])
-        by = lambda results: " and ".join(f"{_title(r.backend)} ({r.strategy})" for r in results)
+        by = lambda results: " and ".join(f"{backends.title(r.backend)} ({r.strategy})" for r in results)
         if zero and nonzero:
             part.verdict = Verdict.CONFLICT
             part.detail = (f"{by(zero)} reduces the difference to 0, but {by(nonzero)} to the nonzero constant "
@@ -269,11 +269,11 @@ class Engine:
             witness = f"nonzero, e.g. {found.info['value']} at {shown or 'any point'}"
             if zero:
                 part.verdict = Verdict.CONFLICT
-                part.detail = f"{' and '.join(_title(p.backend) for p in zero)} reduces it to 0, but it is {witness}"
+                part.detail = f"{' and '.join(backends.title(p.backend) for p in zero)} reduces it to 0, but it is {witness}"
             else:
                 part.verdict, part.detail = Verdict.PROVED, witness
         elif zero:
-            strategies = ", ".join(f"{_title(p.backend)} ({p.strategy})" for p in zero)
+            strategies = ", ".join(f"{backends.title(p.backend)} ({p.strategy})" for p in zero)
             part.verdict, part.detail = Verdict.REFUTED, f"it is identically zero ({strategies})"
             part.counterexample = {"point": {}, "lhs": "0", "rhs": "0"}
         elif found.valid < min(self.settings.samples, sampling.domain_size(declarations.values()) or self.settings.samples):
@@ -283,6 +283,3 @@ class Engine:
             part.counterexample = {"point": {}, "lhs": "0", "rhs": "nonzero"}
         return part
 
-
-def _title(backend_name):
-    return backends.BACKENDS[backend_name].title if backend_name in backends.BACKENDS else backend_name
