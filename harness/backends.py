@@ -27,6 +27,7 @@ class Backend:
     strategies: tuple           # names, cheapest first: a group is reported with its costliest
     available: Callable[[], bool]
     version: Callable[[], str | None]
+    wall_per_second: float = 1.0  # wall seconds one second of its clock may take, at most (when it is not starved)
 
     def rank(self, strategy):
         order = ("trivial", "as written", "doit", "nouns") + self.strategies
@@ -37,7 +38,7 @@ BACKENDS = {
     "sympy": Backend("sympy", "SymPy", symbolic.prove, time.process_time, tuple(n for n, _ in symbolic.STRATEGIES),
                      lambda: True, lambda: symbolic.sp.__version__),
     "maxima": Backend("maxima", "Maxima", maxima.prove, lambda: maxima.session().charged, tuple(n for n, _ in maxima.STRATEGIES),
-                      maxima.available, maxima.version),
+                      maxima.available, maxima.version, maxima.WALL_PER_CPU),
 }
 CHOICES = ("sympy", "maxima", "both")
 

@@ -60,6 +60,8 @@ def pairs_of(lhs, rhs):
 
 
 QUICK_SECONDS = 2.0  # per part and backend, in the first, cheap pass
+WALL_SHARE = 0.85   # symbolic work must end within this share of --timeout, in wall time: on a slow machine a
+                    # claim then ends with what sampling found, instead of being cut by the runner's timeout
 
 
 class Engine:
@@ -69,11 +71,14 @@ class Engine:
         self.settings = settings
         self.backends = [backends.BACKENDS[name] for name in settings.backends]
         self.spent = {b.name: 0.0 for b in self.backends}  # symbolic seconds, each in its backend's clock
+        self.started = time.monotonic()
         self.seed = zlib.crc32(f"{settings.seed}:{claim.global_id}".encode())
 
     def symbolic_left(self, backend):
-        """Symbolic seconds left to a backend for this claim: sampling time does not count against it."""
-        return self.settings.symbolic_budget - self.spent[backend.name]
+        """Symbolic seconds left to a backend for this claim: sampling time does not count against it,
+        but no more than the claim's wall time allows (a budget second may take up to wall_per_second)."""
+        wall = self.settings.timeout * WALL_SHARE - (time.monotonic() - self.started)
+        return min(self.settings.symbolic_budget - self.spent[backend.name], wall / backend.wall_per_second)
 
     def jet(self, expr):
         return to_jet(expr)

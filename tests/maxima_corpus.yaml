@@ -9,7 +9,8 @@
 #   must never answer zero for them.
 #
 # split: identities one backend proves and the other cannot, measured with
-#   harness.symbolic.prove_zero(budget=10, per_strategy=5) (CPU seconds) and
+#   harness.symbolic.prove_zero(budget=10, per_strategy=5) (CPU seconds; 30 and 15 where
+#   SymPy is the one that proves it, since its time there varies from run to run) and
 #   harness.maxima.prove_zero(budget=10, per_strategy=4) (Maxima 5.46.0 on GCL,
 #   SymPy 1.14, the harness at commit 8671992). `proves` names the backend that
 #   proves it; `sympy_result` is what SymPy's ladder answered instead.
@@ -106,7 +107,7 @@ split:
   - id: root-of-a-square
     from: "new: sqrt(a^2 + 2ab + b^2) = a + b for a, b > 0 (as in |r1 - r2| of positive lengths)"
     proves: maxima
-    maxima_strategy: radcan   # allowed: every radicand is known positive
+    maxima_strategy: factor-real   # sqrt((a + b)^2) = abs(a + b) = a + b, a and b real and positive
     sympy_result: unknown     # SymPy does not factor under the root
     symbols: {a: positive, b: positive}
     lhs: "sqrt(a**2 + 2*a*b + b**2)"

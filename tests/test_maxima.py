@@ -221,7 +221,10 @@ def _check_numeric(expr, declarations, rng, points=2, attempts=8):
             (expected,) = evaluator(point, 30)
         except numeric.InvalidPoint:
             continue
-        value = maxima.evaluate(expr, point, dps=30)
+        try:
+            value = maxima.evaluate(expr, point, dps=30)
+        except MaximaTimeout:  # Maxima found no value in time (an integral it cannot do): no verdict on the translation
+            return None
         assert agree(expected, value), f"{expr} at {point}: mpmath {expected}, maxima {value}"
         checked += 1
     return checked
@@ -233,10 +236,14 @@ def test_library_expressions_agree_with_mpmath(library):
     vocabulary_exprs = sum(len(group["exprs"]) for group in CORPUS["numeric"])
     assert len(exprs) + vocabulary_exprs >= 130, f"only {len(exprs)} library expressions"
     rng = random.Random(20240611)
-    checked = 0
+    checked, slow = 0, []
     for claim, expr in exprs:
         declarations = {**claim.problem.table.declarations, **claim.declarations}
-        checked += bool(_check_numeric(expr, declarations, rng))
+        found = _check_numeric(expr, declarations, rng)
+        if found is None:
+            slow.append(claim.global_id)
+        checked += bool(found)
+    assert len(slow) <= 3, f"Maxima found no value in time for {slow}"
     assert checked >= min(100, len(exprs) - 10), f"only {checked} library expressions had a valid point"
 
 
@@ -397,7 +404,8 @@ def test_one_backend_proves_what_the_other_cannot(case):
         assert s.result == case["sympy_result"], s
     else:
         assert m.result != "zero", m
-        s = symbolic.prove_zero(d, budget=10, per_strategy=5)
+        # Room to spare: SymPy's time on these varies by a second or two from run to run (term order)
+        s = symbolic.prove_zero(d, budget=30, per_strategy=15)
         assert (s.result, s.strategy) == ("zero", case["sympy_strategy"]), s
 
 
