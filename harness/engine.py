@@ -114,7 +114,7 @@ class Engine:
         if quick:
             budget, per_strategy = min(left, QUICK_SECONDS), QUICK_SECONDS
         else:
-            budget, per_strategy = min(left, left if budget is None else budget), self.settings.per_strategy
+            budget, per_strategy = left if budget is None else min(left, budget), self.settings.per_strategy
         result = backends.prove_group(backend, differences, where, budget=budget, per_strategy=per_strategy, quick=quick)
         self.spent[backend.name] += result.seconds
         return result
@@ -183,10 +183,9 @@ class Engine:
         nonzero = [r for r in proofs.values() if r.result == "nonzero"]
         part = Part(label, Verdict.INCONCLUSIVE, symbolic=[r.as_dict() for r in proofs.values()],
                     valid_samples=found.valid, proved_by=[r.backend for r in zero])
-        by = lambda results: " and ".join(f"{backends.title(r.backend)} ({r.strategy})" for r in results)
         if zero and nonzero:
             part.verdict = Verdict.CONFLICT
-            part.detail = (f"{by(zero)} reduces the difference to 0, but {by(nonzero)} to the nonzero constant "
+            part.detail = (f"{_by(zero)} reduces the difference to 0, but {_by(nonzero)} to the nonzero constant "
                            f"{nonzero[0].residue}")
             return part
         if found.error and found.point is None:
@@ -198,15 +197,15 @@ class Engine:
             sides = f"lhs = {found.counterexample['lhs']}, rhs = {found.counterexample['rhs']}"
             if zero:
                 part.verdict = Verdict.CONFLICT
-                part.detail = f"{by(zero)} reduces the difference to 0, but at {shown}: {sides}"
+                part.detail = f"{_by(zero)} reduces the difference to 0, but at {shown}: {sides}"
             else:
                 part.verdict = Verdict.REFUTED
                 part.detail = f"counterexample at {shown}: {sides}"
         elif zero:
             part.verdict = Verdict.PROVED
-            part.detail = f"{by(zero)}; {found.valid} samples agree"
+            part.detail = f"{_by(zero)}; {found.valid} samples agree"
         elif nonzero:
-            part.detail = (f"{by(nonzero)} reduces the difference to the nonzero constant {nonzero[0].residue}, "
+            part.detail = (f"{_by(nonzero)} reduces the difference to the nonzero constant {nonzero[0].residue}, "
                            "but no sample confirms it")
         elif found.valid >= found.needed:
             part.verdict = Verdict.NUMERIC
@@ -246,7 +245,7 @@ class Engine:
     def nonvanishing(self, label, expr):
         """Holds when expr is not identically zero: a sample point where it is nonzero."""
         e = self.jet(expr)
-        proofs = [self.prove(b, [e], [], budget=min(self.symbolic_left(b), 5.0)) for b in self.backends]
+        proofs = [self.prove(b, [e], [], budget=5.0) for b in self.backends]
         symbolic_info = [p.as_dict() for p in proofs]
         zero = [p for p in proofs if p.result == "zero"]
         exprs, families = sampling.concretize([e], self.table)
@@ -274,12 +273,11 @@ class Engine:
             witness = f"nonzero, e.g. {found.info['value']} at {shown or 'any point'}"
             if zero:
                 part.verdict = Verdict.CONFLICT
-                part.detail = f"{' and '.join(backends.title(p.backend) for p in zero)} reduces it to 0, but it is {witness}"
+                part.detail = f"{_by(zero)} reduces it to 0, but it is {witness}"
             else:
                 part.verdict, part.detail = Verdict.PROVED, witness
         elif zero:
-            strategies = ", ".join(f"{backends.title(p.backend)} ({p.strategy})" for p in zero)
-            part.verdict, part.detail = Verdict.REFUTED, f"it is identically zero ({strategies})"
+            part.verdict, part.detail = Verdict.REFUTED, f"it is identically zero ({_by(zero)})"
             part.counterexample = {"point": {}, "lhs": "0", "rhs": "0"}
         elif found.valid < min(self.settings.samples, sampling.domain_size(declarations.values()) or self.settings.samples):
             part.detail = f"only {found.valid} valid samples, all zero"
@@ -288,3 +286,7 @@ class Engine:
             part.counterexample = {"point": {}, "lhs": "0", "rhs": "nonzero"}
         return part
 
+
+def _by(results):
+    """'SymPy (expand) and Maxima (ratsimp)': the backends of these results, with their strategies."""
+    return " and ".join(f"{backends.title(r.backend)} ({r.strategy})" for r in results)

@@ -145,7 +145,8 @@ def run_claims(claims, settings: Settings, jobs: int = 1, on_done=None, slots: W
     finally:
         for _, _, process, _, slot in running.values():
             process.kill()
-            slots.returned(slot, clean=False)
+            if not owned:  # the caller's slots outlive this run: make them whole again
+                slots.returned(slot, clean=False)
         if owned:
             slots.close()
     return results
