@@ -33,7 +33,8 @@ def pytest_addoption(parser):
                     help="seed of the sampler (default 0; the same seed gives the same verdicts)")
     group.addoption("--claim-timeout", type=float, default=60.0, metavar="S",
                     help="seconds per claim (default 60); a claim that runs over is inconclusive")
-    group.addoption("--claim-backend", choices=("sympy", "maxima", "both"), default="both",
+    from harness.backends import CHOICES
+    group.addoption("--claim-backend", choices=CHOICES, default="both",
                     help="the computer algebra (default both: every installed backend)")
 
 
@@ -47,10 +48,6 @@ def pytest_configure(config):
         config.stash[_BACKENDS] = backends.choose(config.getoption("claim_backend"))
     except backends.BackendUnavailable as exc:
         raise pytest.UsageError(str(exc)) from None
-
-
-def _backends(config):
-    return config.stash[_BACKENDS]
 
 
 def _slots(config, settings):
@@ -143,7 +140,7 @@ class ClaimItem(pytest.Item):
 
         option = self.config.getoption
         settings = Settings(samples=option("claim_samples"), seed=option("claim_seed"),
-                            timeout=option("claim_timeout"), backends=_backends(self.config))
+                            timeout=option("claim_timeout"), backends=self.config.stash[_BACKENDS])
         (result,) = run_claims([self.claim], settings, jobs=1, slots=_slots(self.config, settings))
         self.result = result
         self.user_properties.extend([("claim", result["id"]), ("kind", result["kind"]),
