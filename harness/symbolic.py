@@ -20,6 +20,9 @@ class StrategyTimeout(BaseException):
     `except Exception` blocks cannot swallow it."""
 
 
+RETRY = 0.05  # CPU seconds between alarms once the limit has passed
+
+
 @contextmanager
 def time_limit(seconds):
     """Interrupt the block after `seconds` of CPU time (main thread of a worker process only).
@@ -35,7 +38,9 @@ def time_limit(seconds):
         raise StrategyTimeout()
 
     previous = signal.signal(signal.SIGPROF, on_alarm)
-    signal.setitimer(signal.ITIMER_PROF, seconds)
+    # Repeating: an exception raised where Python ignores it (a gc callback, such as hypothesis's, or
+    # a __del__) is lost, so the alarm fires again every RETRY seconds until the block has ended.
+    signal.setitimer(signal.ITIMER_PROF, seconds, RETRY)
     try:
         yield
     finally:

@@ -65,3 +65,27 @@ def test_the_same_seed_gives_the_same_verdicts(tmp_path):
         runs.append(_verdicts(tmp_path / name))
     assert runs[0] == runs[1]
     assert any(example for _, _, example, _ in runs[0]), "the comparison must include counterexamples"
+
+
+def test_a_time_limit_holds_even_when_python_swallows_the_alarm():
+    """An alarm raised inside a gc callback (hypothesis installs one) is ignored by Python: the limit
+    must fire again, or a strategy would run on unbounded until the claim's timeout."""
+    import gc
+    import time
+
+    from harness import symbolic
+
+    def callback(phase, info):  # every exception raised while it runs is printed and dropped
+        sum(range(200))
+
+    gc.callbacks.append(callback)
+    start = time.process_time()
+    try:
+        with pytest.raises(symbolic.StrategyTimeout):
+            with symbolic.time_limit(0.2):
+                while time.process_time() - start < 30:
+                    [object() for _ in range(2000)]
+                    gc.collect()
+    finally:
+        gc.callbacks.remove(callback)
+    assert time.process_time() - start < 10
