@@ -7,6 +7,7 @@ or "unknown" (no strategy decided within its time).
 
 from __future__ import annotations
 
+import gc
 import signal
 import time
 from contextlib import contextmanager
@@ -37,15 +38,20 @@ def time_limit(seconds):
     def on_alarm(signum, frame):
         raise StrategyTimeout()
 
+    # Python drops an exception raised inside a gc callback, and a pending alarm is delivered in the
+    # first Python code that runs after a long C-level collection: the callback. So no callbacks run
+    # inside the block (hypothesis's only measures gc time). An exception can still be lost in a
+    # __del__, so the alarm repeats every RETRY seconds until the block has ended.
+    callbacks = gc.callbacks[:]
+    gc.callbacks.clear()
     previous = signal.signal(signal.SIGPROF, on_alarm)
-    # Repeating: an exception raised where Python ignores it (a gc callback, such as hypothesis's, or
-    # a __del__) is lost, so the alarm fires again every RETRY seconds until the block has ended.
     signal.setitimer(signal.ITIMER_PROF, seconds, RETRY)
     try:
         yield
     finally:
         signal.setitimer(signal.ITIMER_PROF, 0)
         signal.signal(signal.SIGPROF, previous)
+        gc.callbacks[:0] = callbacks
 
 
 def _rewrite_exp(d):
