@@ -89,3 +89,32 @@ def test_a_time_limit_holds_even_when_python_swallows_the_alarm():
     finally:
         gc.callbacks.remove(callback)
     assert time.process_time() - start < 10
+
+
+def test_a_time_limit_holds_when_the_alarm_lands_in_a_finalizer(monkeypatch):
+    """An alarm raised in a __del__ is dropped and handed to sys.unraisablehook: the limit must fire
+    again until one lands where it counts."""
+    import sys
+    import time
+
+    from harness import symbolic
+
+    dropped = []
+    monkeypatch.setattr(sys, "unraisablehook", lambda unraisable: dropped.append(unraisable.exc_type))
+
+    class Finalized:
+        def __del__(self):  # until an alarm has been dropped, nearly all of the time goes here
+            if not dropped:
+                sum(range(20000))
+
+    for attempt in range(5):  # the first alarm may, rarely, land outside the finalizer: try again
+        start = time.process_time()
+        with pytest.raises(symbolic.StrategyTimeout):
+            with symbolic.time_limit(0.2):
+                while time.process_time() - start < 30:
+                    Finalized()
+                    sum(range(200))
+        assert time.process_time() - start < 10
+        if dropped:
+            break
+    assert symbolic.StrategyTimeout in dropped
