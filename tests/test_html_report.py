@@ -277,7 +277,7 @@ def test_card_details(report):
     page = Page(render_html(report))
     chain = page.ids["3.7-every-verdict/chain"]
     text = Page.text(chain)
-    assert "sympy (expand_trig)" in text and "sympy: no proof" in text and "claim took 0.25 s" in text
+    assert "SymPy (expand_trig)" in text and "SymPy: no proof" in text and "claim took 0.25 s" in text
     failing_rows = [e for e in chain["inner"] if e["tag"] == "tr" and "failing" in Page.classes(e)]
     assert len(failing_rows) == 1 and "step 2 = step 3" in Page.text(failing_rows[0])
     failing_math = [e for e in chain["inner"] if "eq" in Page.classes(e) and "failing" in Page.classes(e)]
@@ -347,7 +347,7 @@ def test_a_real_run_writes_the_html_report(tmp_path):
     wrong = Page.text(page.ids["mismatch/binomial-wrong"])
     assert "refuted" in wrong and "mismatch: expected holds" in wrong and "lhs" in wrong
     right = Page.text(page.ids["mismatch/binomial-right"])
-    assert "proved" in right and "ok: expected holds" in right and "sympy (expand)" in right
+    assert "proved" in right and "ok: expected holds" in right and "SymPy (expand)" in right
 
 
 # -- in a real browser -------------------------------------------------------------------------------------------

@@ -120,7 +120,7 @@ RESULTS = {"zero": "= 0", "nonzero": "nonzero", "unknown": "no proof"}
 
 
 def _backend_label(info):
-    name, strategy, result = info.get("backend", "?"), info.get("strategy"), info.get("result")
+    name, strategy, result = title(info.get("backend", "?")), info.get("strategy"), info.get("result")
     if result == "zero":
         return f"{name} ({strategy})" if strategy else name
     text = RESULTS.get(result, result)
@@ -128,7 +128,7 @@ def _backend_label(info):
 
 
 def _backends(claim):
-    """How the parts were decided symbolically: 'sympy (simplify)', 'sympy: no proof', with the time it took."""
+    """How the parts were decided symbolically: 'SymPy (simplify)', 'SymPy: no proof', with the time it took."""
     seen, out = {}, []
     for part in claim.get("steps") or []:
         for info in part.get("symbolic") or []:
