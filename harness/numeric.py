@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import heapq
 from fractions import Fraction
 
 import mpmath
 import sympy as sp
+from sympy.printing.pycode import MpmathPrinter
 
 from harness.vocabulary import NSolve
 
@@ -47,34 +49,63 @@ def show(value):
     return str(value)
 
 
-MAX_SPLITS = 6
+MAX_PIECES = 64
+QUAD_TOLERANCE = mpmath.mpf(10) ** -12  # relative: well inside the comparison tolerance
 
 
 def adaptive_quad(f, *intervals):
-    """mpmath.quad, bisecting a finite interval until its error estimate meets the working precision.
+    """mpmath.quad on a finite interval, split where the error is largest until the total error
+    estimate meets QUAD_TOLERANCE (QUADPACK's global adaptive scheme).
 
-    Plain tanh-sinh quadrature loses digits at a kink inside the interval (an |x|, a max); bisection
-    puts the kink at an end point, where tanh-sinh is at its best.
+    Plain tanh-sinh quadrature loses digits at a kink inside the interval (an |x - c|, a max): each
+    split shrinks the piece that holds it. A value that does not converge within MAX_PIECES is no
+    value at all (InvalidPoint), never a number with wrong digits that would refute a true claim.
     """
     if len(intervals) != 1:
         return mpmath.quad(f, *intervals)
     a, b = (mpmath.mpmathify(v) for v in intervals[0])
     if not (mpmath.isfinite(a) and mpmath.isfinite(b)):
         return mpmath.quad(f, [a, b])
-    # 1e-12 relative: well inside the comparison tolerance, and reachable at endpoint singularities.
-    return _bisect(f, a, b, mpmath.mpf(10) ** -12, MAX_SPLITS)
 
+    def piece(lo, hi):
+        value, error = mpmath.quad(f, [lo, hi], error=True)
+        return (-error, lo, hi, value)  # a heap of the largest errors first
 
-def _bisect(f, a, b, tolerance, depth):
-    value, error = mpmath.quad(f, [a, b], error=True)
-    if error <= tolerance * max(1, abs(value)) or depth == 0:
-        return value
-    middle = (a + b) / 2
-    return _bisect(f, a, middle, tolerance, depth - 1) + _bisect(f, middle, b, tolerance, depth - 1)
+    pieces = [piece(a, b)]
+    while True:
+        total = mpmath.fsum(p[3] for p in pieces)
+        if -mpmath.fsum(p[0] for p in pieces) <= QUAD_TOLERANCE * max(1, abs(total)):
+            return total
+        if len(pieces) >= MAX_PIECES:
+            raise InvalidPoint(f"the quadrature over [{mpmath.nstr(a, 8)}, {mpmath.nstr(b, 8)}] does not converge")
+        _, lo, hi, _ = heapq.heappop(pieces)
+        middle = (lo + hi) / 2
+        heapq.heappush(pieces, piece(lo, middle))
+        heapq.heappush(pieces, piece(middle, hi))
 
 
 # Nodes that lambdify's mpmath printer mistranslates or cannot print.
 SLOW_ONLY = (sp.Sum, sp.Product, sp.Limit, NSolve)
+
+
+# What lambdify gives the printer it makes itself when none is passed.
+LAMBDIFY_SETTINGS = {"fully_qualified_modules": False, "inline": True, "allow_unknown_functions": True}
+
+
+class QuadraturePrinter(MpmathPrinter):
+    """lambdify's mpmath printer, with one quadrature per variable of an iterated integral.
+
+    SymPy prints one multidimensional quad with every interval fixed, so an inner bound that depends on
+    an outer variable (the triangle 0 <= y <= a - x) names a variable that is not defined there.
+    """
+
+    def _print_Integral(self, e):
+        if any(len(limit) != 3 for limit in e.limits):
+            return super()._print_Integral(e)  # an indefinite integral: refused as SymPy refuses it
+        text = self._print(e.function)
+        for variable, lower, upper in e.limits:  # innermost first
+            text = f"quad(lambda {self._print(variable)}: {text}, ({self._print(lower)}, {self._print(upper)}))"
+        return text
 
 
 class Evaluator:
@@ -91,7 +122,7 @@ class Evaluator:
         if not any(e.has(*SLOW_ONLY) for e in self.exprs):
             try:
                 self._fast = sp.lambdify(self.symbols, self.exprs, modules=[{"quad": adaptive_quad}, "mpmath"],
-                                         dummify=True)
+                                         printer=QuadraturePrinter(LAMBDIFY_SETTINGS), dummify=True)
             except Exception:  # lambdify cannot print some node: evaluate with evalf instead
                 self._fast = None
 

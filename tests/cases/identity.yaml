@@ -119,6 +119,25 @@ claims:
     lhs: "integrate(sqrt(1 - Abs(x)), (x, -a, a))"
     rhs: "4*(1 - (1 - a)**(3/2))/3"
     test: {verdict: proved}
+  - id: kink-off-the-bisection-points
+    kind: identity
+    text: "the integral of |x - a/3| over [0, a] is 5a^2/18: the kink never falls on a midpoint"
+    where: ["a > 0"]
+    lhs: "integrate(Abs(x - a/3), (x, 0, a))"
+    rhs: "5*a**2/18"
+    test: {verdict: proved}
+  - id: triangle-integral
+    kind: identity
+    text: "an iterated integral whose inner bound depends on the outer variable: the triangle below y = a - x"
+    lhs: "integrate(integrate(x*y, (y, 0, a - x)), (x, 0, a))"
+    rhs: "a**4/24"
+    test: {verdict: proved}
+  - id: triangle-integral-wrong
+    kind: identity
+    text: "the same integral, with the value of the square"
+    lhs: "integrate(integrate(x*y, (y, 0, a - x)), (x, 0, a))"
+    rhs: "a**4/4"
+    test: {verdict: refuted, counterexample: [a]}
   - id: derivative-at-a-point
     kind: identity
     text: "d/dx f(r) = (x/r) f'(r), r = sqrt(x^2 + y^2), with f' written subs(diff(f(s), s), s, r)"
