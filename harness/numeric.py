@@ -139,16 +139,16 @@ class Evaluator:
                 except EVALUATION_ERRORS as exc:
                     raise InvalidPoint(str(exc)) from None
             if values is None:
-                values = self._evalf(args, dps)
+                values = self._evalf([point[s] for s in self.symbols], dps)
             result = [mpmath.mpmathify(v) for v in values]
         for v in result:
             if not mpmath.isfinite(v):
                 raise InvalidPoint("not finite")
         return result
 
-    def _evalf(self, args, dps):
-        subs = {s: sp.Float(a, dps) if not isinstance(a, mpmath.mpc) else sp.Float(a.real, dps) + sp.I * sp.Float(a.imag, dps)
-                for s, a in zip(self.symbols, args)}
+    def _evalf(self, values_at_point, dps):
+        # Exact values: an integer substituted as a Float puts a Sum's bound or a factorial on a pole.
+        subs = {s: _exact(v) for s, v in zip(self.symbols, values_at_point)}
         values = []
         for expr in self.exprs:
             try:
@@ -169,6 +169,17 @@ class Evaluator:
             except (TypeError, ValueError) as exc:
                 raise InvalidPoint(str(exc)) from None
         return values
+
+
+def _exact(value):
+    """A sample value (int, Fraction or (re, im) pair) as an exact SymPy number."""
+    if isinstance(value, tuple):
+        return _exact(value[0]) + sp.I * _exact(value[1])
+    if isinstance(value, Fraction):
+        return sp.Rational(value.numerator, value.denominator)
+    if isinstance(value, int):
+        return sp.Integer(value)
+    return sp.Float(mpmath.mpmathify(value), WORKING_DPS)
 
 
 def _protect_limit_variables(expr):

@@ -6,6 +6,7 @@ symbols:
   a: real
   b: real
   r: positive
+  n: {integer: true, range: [0, 6]}
   f: {function: [x]}
   g: {function: [x]}
   h: {function: [x, y]}
@@ -138,6 +139,18 @@ claims:
     lhs: "integrate(integrate(x*y, (y, 0, a - x)), (x, 0, a))"
     rhs: "a**4/4"
     test: {verdict: refuted, counterexample: [a]}
+  - id: binomial-theorem
+    kind: identity
+    text: "the binomial theorem for every n: a sum up to an integer symbol is sampled at every n, not only at 0"
+    lhs: "Sum(factorial(n)/(factorial(j)*factorial(n - j))*a**j*b**(n - j), (j, 0, n))"
+    rhs: "(a + b)**n"
+    test: {verdict: numeric}
+  - id: binomial-theorem-wrong
+    kind: identity
+    text: "the same with factorial(j + 1) for factorial(j): equal at n = 0 only"
+    lhs: "Sum(factorial(n)/(factorial(j + 1)*factorial(n - j))*a**j*b**(n - j), (j, 0, n))"
+    rhs: "(a + b)**n"
+    test: {verdict: refuted, counterexample: [n]}
   - id: derivative-at-a-point
     kind: identity
     text: "d/dx f(r) = (x/r) f'(r), r = sqrt(x^2 + y^2), with f' written subs(diff(f(s), s), s, r)"
