@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import sympy as sp
 
+MAX_PASSES = 4
+
 
 def evaluate_derivatives(expr):
     """Carry out derivatives and substitutions, leaving integrals, sums and limits alone.
@@ -13,7 +15,14 @@ def evaluate_derivatives(expr):
     """
     if isinstance(expr, sp.MatrixBase):
         return expr.applyfunc(evaluate_derivatives)
-    return expr.replace(lambda e: isinstance(e, (sp.Derivative, sp.Subs)), lambda e: e.doit(deep=False))
+    # Until nothing changes: a derivative carried out can leave a new Subs (the chain rule through a
+    # generic function's argument, d/da L(q + a eta) at a = 0), which one pass does not revisit.
+    for _ in range(MAX_PASSES):
+        done = expr.replace(lambda e: isinstance(e, (sp.Derivative, sp.Subs)), lambda e: e.doit(deep=False))
+        if done == expr:
+            break
+        expr = done
+    return expr
 
 
 def evaluate_all(value):
