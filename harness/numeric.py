@@ -9,7 +9,7 @@ import mpmath
 import sympy as sp
 from sympy.printing.pycode import MpmathPrinter
 
-from harness.vocabulary import NSolve
+from harness.vocabulary import MatrixExpEntry, NSolve, numeric_matrix_exp
 
 WORKING_DPS = 30
 CONFIRM_DPS = 50
@@ -84,6 +84,10 @@ def adaptive_quad(f, *intervals):
         heapq.heappush(pieces, piece(middle, hi))
 
 
+def matrix_exp_entry(rows, i, j):
+    return numeric_matrix_exp(rows, mpmath.mp.prec)[i, j]
+
+
 # Nodes that lambdify's mpmath printer mistranslates or cannot print.
 SLOW_ONLY = (sp.Sum, sp.Product, sp.Limit, NSolve)
 
@@ -92,12 +96,18 @@ SLOW_ONLY = (sp.Sum, sp.Product, sp.Limit, NSolve)
 LAMBDIFY_SETTINGS = {"fully_qualified_modules": False, "inline": True, "allow_unknown_functions": True}
 
 
-class QuadraturePrinter(MpmathPrinter):
-    """lambdify's mpmath printer, with one quadrature per variable of an iterated integral.
+class NumericPrinter(MpmathPrinter):
+    """lambdify's mpmath printer, with one quadrature per variable of an iterated integral, and the
+    entries of a matrix exponential.
 
     SymPy prints one multidimensional quad with every interval fixed, so an inner bound that depends on
     an outer variable (the triangle 0 <= y <= a - x) names a variable that is not defined there.
     """
+
+    def _print_MatrixExpEntry(self, e):
+        m, i, j = e.args
+        rows = ", ".join("(" + ", ".join(self._print(x) for x in row) + ",)" for row in m.tolist())
+        return f"matrix_exp_entry(({rows},), {int(i)}, {int(j)})"
 
     def _print_Integral(self, e):
         if any(len(limit) != 3 for limit in e.limits):
@@ -121,8 +131,8 @@ class Evaluator:
         self._fast = None
         if not any(e.has(*SLOW_ONLY) for e in self.exprs):
             try:
-                self._fast = sp.lambdify(self.symbols, self.exprs, modules=[{"quad": adaptive_quad}, "mpmath"],
-                                         printer=QuadraturePrinter(LAMBDIFY_SETTINGS), dummify=True)
+                self._fast = sp.lambdify(self.symbols, self.exprs, modules=[{"quad": adaptive_quad, "matrix_exp_entry": matrix_exp_entry}, "mpmath"],
+                                         printer=NumericPrinter(LAMBDIFY_SETTINGS), dummify=True)
             except Exception:  # lambdify cannot print some node: evaluate with evalf instead
                 self._fast = None
 
@@ -154,6 +164,8 @@ class Evaluator:
             try:
                 if expr.has(sp.Limit):  # evalf does not look inside a limit: substitute, take it, then evaluate
                     value = _protect_limit_variables(expr).xreplace(subs).doit().evalf(dps)
+                elif expr.has(MatrixExpEntry):  # nor inside the matrix of an exponential
+                    value = expr.xreplace(subs).evalf(dps)
                 else:
                     value = expr.evalf(dps, subs=subs)
             except EVALUATION_ERRORS as exc:

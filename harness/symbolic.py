@@ -15,6 +15,11 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from harness.vocabulary import MatrixExpEntry
+
+# What only doit evaluates: the ladder's first step, and never a "nonzero" before it.
+DEFERRED = (sp.Integral, sp.Sum, sp.Limit, MatrixExpEntry)
+
 
 class StrategyTimeout(BaseException):
     """Raised inside SymPy by the alarm; a BaseException so that SymPy's own
@@ -94,7 +99,7 @@ class SymbolicResult:
 def _classify(value):
     if value == 0 or value.is_zero is True:
         return "zero"
-    if value.is_number and not value.has(sp.Integral, sp.Sum, sp.Limit):
+    if value.is_number and not value.has(*DEFERRED):
         try:
             if abs(complex(value.evalf(30))) > 1e-20:
                 return "nonzero"
@@ -126,7 +131,7 @@ def prove_zero(difference, *, budget, per_strategy, strategies=None) -> Symbolic
     """
     start = time.process_time()
     last = difference
-    unevaluated = difference.has(sp.Integral, sp.Sum, sp.Limit) and strategies is None
+    unevaluated = difference.has(*DEFERRED) and strategies is None
     try:
         with time_limit(min(per_strategy, budget)):
             last = difference.doit() if unevaluated else difference

@@ -7,6 +7,9 @@ methods of Mechanics, bound per problem.
 
 from __future__ import annotations
 
+import functools
+
+import mpmath
 import sympy as sp
 
 from harness.errors import SpecError
@@ -15,7 +18,53 @@ CONSTANTS = {"pi": sp.pi, "E": sp.E, "I": sp.I, "oo": sp.oo}
 
 
 def _exp(x):
-    return x.exp() if isinstance(x, sp.MatrixBase) else sp.exp(x)
+    if not isinstance(x, sp.MatrixBase):
+        return sp.exp(x)
+    if not x.is_square:
+        raise SpecError(f"exp() of a matrix needs a square matrix, got {x.shape[0]}x{x.shape[1]}")
+    m = sp.ImmutableMatrix(x)
+    return sp.Matrix(*m.shape, lambda i, j: MatrixExpEntry(m, i, j))
+
+
+@functools.lru_cache(maxsize=64)
+def _matrix_exp(m):
+    return sp.ImmutableMatrix(m.exp())
+
+
+class MatrixExpEntry(sp.Function):
+    """Entry (i, j) of exp(M), left unevaluated until a backend or a sample point asks for it.
+
+    The exponential of a symbolic matrix goes through its eigenvalues and can take minutes: done at
+    parse time, it would hang `lint`, outside every time limit. The SymPy backend evaluates it with
+    doit, under its limits; a sample point takes mpmath's expm of the numeric matrix.
+    """
+
+    nargs = 3  # (ImmutableMatrix, i, j)
+
+    def doit(self, **hints):
+        m, i, j = self.args
+        if hints.get("deep", True):
+            m = m.doit(**hints)
+        return _matrix_exp(m)[int(i), int(j)]
+
+    def _eval_derivative(self, s):
+        return sp.diff(self.doit(), s)
+
+    def _eval_evalf(self, prec):
+        m, i, j = self.args
+        if m.free_symbols:
+            return None
+        prec = 128 * (prec // 128 + 2)  # evalf raises the precision step by step: let the steps share one expm
+        with mpmath.workprec(prec):
+            rows = tuple(tuple(sp.N(e, mpmath.mp.dps)._to_mpmath(prec) for e in row) for row in m.tolist())
+        return sp.Expr._from_mpmath(numeric_matrix_exp(rows, prec)[int(i), int(j)], prec)
+
+
+@functools.lru_cache(maxsize=16)  # the n^2 entries of one exponential at one point: one expm
+def numeric_matrix_exp(rows, prec):
+    """mpmath's expm of a matrix of numbers (a tuple of rows), at `prec` bits."""
+    with mpmath.workprec(prec):
+        return mpmath.expm(mpmath.matrix([list(row) for row in rows]))
 
 
 def _matrix_only(name, method):

@@ -122,13 +122,14 @@ def library():
 
 
 def numeric_library_exprs(pairs, limit=160):
-    """Distinct library expressions that have a value (no generic functions), at most `limit`."""
+    """Distinct library expressions that have a value and a Maxima translation (no generic functions, no
+    nsolve or matrix exponential, which Maxima refuses), at most `limit`."""
     seen, found = set(), []
     for claim, lhs, rhs, _ in pairs:
         for e in (lhs, rhs):
             if not isinstance(e, sp.Basic) or isinstance(e, sp.MatrixBase) or e.is_Rational:
                 continue
-            if e.has(AppliedUndef, sp.Derivative, sp.Subs, vocabulary.NSolve) or e in seen:
+            if e.has(AppliedUndef, sp.Derivative, sp.Subs, vocabulary.NSolve, vocabulary.MatrixExpEntry) or e in seen:
                 continue
             seen.add(e)
             found.append((claim, e))

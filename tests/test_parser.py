@@ -126,3 +126,16 @@ def test_calculus_waits_for_the_worker(parser):
     # Loading must stay cheap: derivatives are built unevaluated, and carried out when checked.
     assert isinstance(parser.expression("diff(x**3, x)"), sp.Derivative)
     assert evaluate_derivatives(parser.expression("diff(x**3, x)")) == 3 * parser.table.names["x"] ** 2
+
+
+def test_a_matrix_exponential_waits_for_the_worker(parser):
+    # The exponential of a symbolic 3x3 matrix takes SymPy minutes: parsing builds it unevaluated.
+    from harness.vocabulary import MatrixExpEntry
+
+    x, m = parser.table.names["x"], parser.table.names["m"]
+    a = parser.expression("exp(Matrix([[0, -x, m], [x, 0, -m*x], [-m, m*x, x]]))")
+    assert a.shape == (3, 3) and all(isinstance(e, MatrixExpEntry) for e in a)
+    rotation = parser.expression("exp(Matrix([[0, -x], [x, 0]]))").applyfunc(lambda e: e.doit())
+    assert rotation == sp.Matrix([[sp.cos(x), -sp.sin(x)], [sp.sin(x), sp.cos(x)]])
+    with pytest.raises(SpecError, match="square"):
+        parser.expression("exp(Matrix([[x, m]]))")

@@ -151,6 +151,18 @@ claims:
     lhs: "Sum(factorial(n)/(factorial(j + 1)*factorial(n - j))*a**j*b**(n - j), (j, 0, n))"
     rhs: "(a + b)**n"
     test: {verdict: refuted, counterexample: [n]}
+  - id: matrix-exponential
+    kind: identity
+    text: "exp of the generator of rotations is the rotation by a"
+    lhs: "exp(Matrix([[0, -a], [a, 0]]))"
+    rhs: "Matrix([[cos(a), -sin(a)], [sin(a), cos(a)]])"
+    test: {verdict: proved}
+  - id: matrix-exponential-wrong
+    kind: identity
+    text: "the same, with the rotation the other way"
+    lhs: "exp(Matrix([[0, -a], [a, 0]]))"
+    rhs: "Matrix([[cos(a), sin(a)], [-sin(a), cos(a)]])"
+    test: {verdict: refuted, counterexample: [a]}
   - id: derivative-at-a-point
     kind: identity
     text: "d/dx f(r) = (x/r) f'(r), r = sqrt(x^2 + y^2), with f' written subs(diff(f(s), s), s, r)"
