@@ -58,6 +58,18 @@ class PhysicsMathMLPrinter(MathMLPresentationPrinter):
             return row
         return super()._print_Derivative(e)
 
+    def _print_Integral(self, e):
+        # SymPy writes the differentials outermost first; the innermost comes first, next to the
+        # integrand: the integral over y from 0 to a - x, inside x from 0 to a, ends "dy dx".
+        row = super()._print_Integral(e)
+        differentials = list(row.childNodes)[-2 * len(e.limits):]
+        for node in differentials:
+            row.removeChild(node)
+        for k in reversed(range(0, len(differentials), 2)):
+            row.appendChild(differentials[k])
+            row.appendChild(differentials[k + 1])
+        return row
+
     def _print_Symbol(self, sym, style="plain"):
         if sym in self._jet:  # a jet symbol x_dot stands for the time derivative of the coordinate x
             return self._dotted_name(*self._jet[sym])

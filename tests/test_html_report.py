@@ -11,6 +11,7 @@ from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
+import sympy as sp
 import yaml
 
 from harness import reports
@@ -457,3 +458,11 @@ def test_problems_are_in_natural_order(report):
         claims.append({**first, "id": f"{stem}/c", "file": f"problems/x/{stem}.yaml"})
     page = render_html({**report, "claims": claims, "summary": reports.summary(claims)})
     assert page.index("file-1.9-earlier") < page.index("file-1.10-later") < page.index("file-notes-1.2-notes")
+
+
+def test_an_iterated_integral_ends_with_the_innermost_differential_first():
+    from harness.math_render import PhysicsMathMLPrinter
+
+    x, y, a = sp.symbols("x y a")
+    mathml = PhysicsMathMLPrinter().doprint(sp.Integral(sp.Integral(x * y, (y, 0, a - x)), (x, 0, a)))
+    assert mathml.endswith("<mo>&dd;</mo><mi>y</mi><mo>&dd;</mo><mi>x</mi></mrow>")
