@@ -421,6 +421,9 @@ class MaximaPrinter(Printer):
     def _print_NaN(self, expr):
         raise MaximaTranslationError("nan has no Maxima translation")
 
+    def _print_MatrixExpEntry(self, expr):  # matrixexp (linearalgebra) gives unusable radicals beyond 2x2
+        raise MaximaTranslationError("the exponential of a matrix has no reliable Maxima translation")
+
     def _print_ComplexInfinity(self, expr):
         raise MaximaTranslationError("zoo (complex infinity) has no faithful Maxima translation")
 
