@@ -57,7 +57,7 @@ def test_selection_by_pattern_and_kind(tmp_path):
     claimcheck("run", "problems", "--kind", "value", "--json", str(out))
     kinds = {c["kind"] for c in json.loads(out.read_text())["claims"]}
     assert kinds == {"value"}
-    claimcheck("run", "problems", "-k", "*/two-*", "--json", str(out))
+    claimcheck("run", "problems", "-k", "4.14-*/two-*", "--json", str(out))
     ids = [c["id"] for c in json.loads(out.read_text())["claims"]]
     assert ids == ["4.14-permutation-symbol/two-epsilons-one-contraction", "4.14-permutation-symbol/two-contractions"]
     claimcheck("run", "problems", "-k", "9.2-phase-space-rotation/f1", "--json", str(out))
