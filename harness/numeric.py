@@ -84,10 +84,6 @@ def adaptive_quad(f, *intervals):
         heapq.heappush(pieces, piece(middle, hi))
 
 
-def matrix_exp_entry(rows, i, j):
-    return numeric_matrix_exp(rows, mpmath.mp.prec)[i, j]
-
-
 # Nodes that lambdify's mpmath printer mistranslates or cannot print.
 SLOW_ONLY = (sp.Sum, sp.Product, sp.Limit, NSolve)
 
@@ -118,6 +114,11 @@ class NumericPrinter(MpmathPrinter):
         return text
 
 
+def matrix_exp_entry(rows, i, j):
+    """What NumericPrinter prints for an entry of exp(M): rows are M's entries at the point."""
+    return numeric_matrix_exp(rows, mpmath.mp.prec)[i, j]
+
+
 class Evaluator:
     """Many expressions in the same variables, evaluated together at a point.
 
@@ -131,7 +132,8 @@ class Evaluator:
         self._fast = None
         if not any(e.has(*SLOW_ONLY) for e in self.exprs):
             try:
-                self._fast = sp.lambdify(self.symbols, self.exprs, modules=[{"quad": adaptive_quad, "matrix_exp_entry": matrix_exp_entry}, "mpmath"],
+                functions = {"quad": adaptive_quad, "matrix_exp_entry": matrix_exp_entry}
+                self._fast = sp.lambdify(self.symbols, self.exprs, modules=[functions, "mpmath"],
                                          printer=NumericPrinter(LAMBDIFY_SETTINGS), dummify=True)
             except Exception:  # lambdify cannot print some node: evaluate with evalf instead
                 self._fast = None
