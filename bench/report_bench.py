@@ -10,7 +10,7 @@ It prints one JSON object, and exits 1 when a budget is exceeded. "load" is the
 wall time from Page.navigate to the load event, and "navigation" the page's own
 timing (performance.getEntriesByType("navigation")): parse, style and layout of
 the whole page, median and worst of --loads loads after one warm-up load, in a
-fresh headless browser (flags as in harness/report_html/browser.py).
+fresh headless browser (flags as in harness/report/browser.py).
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from harness.report_html import render_html  # noqa: E402
-from harness.report_html.browser import Browser, find_chromium  # noqa: E402
+from harness.report import render_html  # noqa: E402
+from harness.report.browser import Browser, find_chromium  # noqa: E402
 
 SIZE_BUDGET = 5 * 1024 * 1024
 LOAD_BUDGET = 2.0

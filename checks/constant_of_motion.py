@@ -1,9 +1,8 @@
 import sympy as sp
 
-from checks import kind
-from harness.engine import Comparison
-from harness.fields import Expr
-from harness.vocabulary import poisson_bracket
+from harness.language.fields import Expr
+from harness.language.kinds import Comparison, kind
+from harness.language.vocabulary import poisson_bracket
 
 
 @kind("constant-of-motion", needs=("canonical",),

@@ -1,6 +1,5 @@
-from checks import kind
-from harness.engine import Comparison, pairs_of
-from harness.fields import ExprList
+from harness.language.fields import ExprList
+from harness.language.kinds import Comparison, kind, pairs_of
 
 
 @kind("derivation", fields={"steps": ExprList("expressions, each claimed equal to the next")})

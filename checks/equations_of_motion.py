@@ -2,13 +2,12 @@
 
 import sympy as sp
 
-from checks import kind
-from harness.engine import Comparison
-from harness.errors import SpecError
-from harness.fields import Equations, Expr, ExprList, ExprMap, Names
-from harness.symbolic import StrategyTimeout, time_limit
-from harness.verdicts import Outcome
-from harness.vocabulary import euler_lagrange
+from harness.language.errors import SpecError
+from harness.language.fields import Equations, Expr, ExprList, ExprMap, Names
+from harness.language.kinds import Comparison, kind
+from harness.language.verdicts import Outcome
+from harness.language.vocabulary import euler_lagrange
+from harness.limits import StrategyTimeout, time_limit
 
 
 def multiplier_symbols(raw, table):

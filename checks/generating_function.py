@@ -1,10 +1,9 @@
 import sympy as sp
 
-from checks import kind
 from checks.symplectic import transformation
-from harness.engine import Comparison
-from harness.errors import SpecError
-from harness.fields import Choice, Expr, ExprMap
+from harness.language.errors import SpecError
+from harness.language.fields import Choice, Expr, ExprMap
+from harness.language.kinds import Comparison, kind
 
 # type -> (old variable it depends on, new variable it depends on, sign of dF/d(old), sign of dF/d(new))
 # F1(q,Q): p = dF/dq, P = -dF/dQ;  F2(q,P): p = dF/dq, Q = dF/dP

@@ -1,9 +1,8 @@
 import sympy as sp
 
-from checks import kind
-from harness.engine import Comparison
-from harness.errors import SpecError
-from harness.fields import Expr
+from harness.language.errors import SpecError
+from harness.language.fields import Expr
+from harness.language.kinds import Comparison, kind
 
 
 def validate(claim):

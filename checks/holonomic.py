@@ -3,11 +3,10 @@
 
 import sympy as sp
 
-from checks import kind
-from harness.engine import Comparison
-from harness.errors import SpecError
-from harness.fields import Field, Flag
-from harness.verdicts import Outcome, Part, Verdict
+from harness.language.errors import SpecError
+from harness.language.fields import Field, Flag
+from harness.language.kinds import Comparison, kind
+from harness.language.verdicts import Outcome, Part, Verdict
 
 _FORM = {"type": "object", "minProperties": 1, "propertyNames": {"type": "string"},
          "additionalProperties": {"type": ["string", "number"]}}

@@ -1,6 +1,5 @@
-from checks import kind
-from harness.engine import Comparison, pairs_of
-from harness.fields import ExprArray
+from harness.language.fields import ExprArray
+from harness.language.kinds import Comparison, kind, pairs_of
 
 
 @kind("identity", fields={"lhs": ExprArray("left-hand side: scalar, vector or matrix"),

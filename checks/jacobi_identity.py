@@ -1,10 +1,9 @@
 import sympy as sp
 
-from checks import kind
-from harness.engine import Comparison
-from harness.errors import SpecError
-from harness.fields import ExprArray, ExprList, Names
-from harness.vocabulary import poisson_bracket
+from harness.language.errors import SpecError
+from harness.language.fields import ExprArray, ExprList, Names
+from harness.language.kinds import Comparison, kind
+from harness.language.vocabulary import poisson_bracket
 
 
 def bracket_of(claim):

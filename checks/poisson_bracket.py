@@ -1,7 +1,6 @@
-from checks import kind
-from harness.engine import Comparison
-from harness.fields import Expr
-from harness.vocabulary import poisson_bracket
+from harness.language.fields import Expr
+from harness.language.kinds import Comparison, kind
+from harness.language.vocabulary import poisson_bracket
 
 
 @kind("poisson-bracket", needs=("canonical",),

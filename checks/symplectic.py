@@ -1,9 +1,8 @@
 import sympy as sp
 
-from checks import kind
-from harness.engine import Comparison, pairs_of
-from harness.errors import SpecError
-from harness.fields import ExprMap
+from harness.language.errors import SpecError
+from harness.language.fields import ExprMap
+from harness.language.kinds import Comparison, kind, pairs_of
 
 
 def transformation(claim):

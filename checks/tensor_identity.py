@@ -5,10 +5,9 @@ from itertools import product
 
 import sympy as sp
 
-from checks import kind
-from harness.engine import Comparison
-from harness.errors import SpecError
-from harness.fields import Expr, Integer, Names
+from harness.language.errors import SpecError
+from harness.language.fields import Expr, Integer, Names
+from harness.language.kinds import Comparison, kind
 
 
 def index_symbols(raw, table):

@@ -1,8 +1,8 @@
 import mpmath
 
-from checks import kind
-from harness.fields import Expr, Number
-from harness.verdicts import Outcome
+from harness.language.fields import Expr, Number
+from harness.language.kinds import kind
+from harness.language.verdicts import Outcome
 
 
 @kind("value", fields={"expr": Expr("the expression whose value is claimed; every symbol fixed by 'given'"),

@@ -13,12 +13,14 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 from rich.text import Text
 
-from checks import all_kinds
-from harness import backends, reports, schema
-from harness.engine import Settings
-from harness.errors import SpecError
-from harness.runner import run_claims
-from harness.spec import load_library
+from harness.language import schema
+from harness.language.errors import SpecError
+from harness.language.kinds import all_kinds
+from harness.language.spec import load_library
+from harness.settings import BACKEND_CHOICES, DEFAULT_BACKEND, DEFAULT_JOBS, DEFAULTS, Settings, backend_title
+
+# The engine, the backends and the reports are imported by the commands that use them, so that
+# `lint` loads the language layer only.
 
 SPEC_ERROR = 2
 err = Console(stderr=True, highlight=False)
@@ -60,16 +62,19 @@ def main():
 @click.option("--json", "json_path", type=click.Path(dir_okay=False), help="Write the JSON report here.")
 @click.option("--junit", "junit_path", type=click.Path(dir_okay=False), help="Write JUnit XML here.")
 @click.option("--html", "html_dir", type=click.Path(file_okay=False), help="Write the HTML report to DIR/index.html.")
-@click.option("--samples", default=100, show_default=True, type=click.IntRange(1, 100_000), help="Valid sample points per claim.")
-@click.option("--seed", default=0, show_default=True, type=int, help="Seed of the sampler (runs are reproducible).")
-@click.option("--timeout", default=60.0, show_default=True, type=click.FloatRange(min=0.5), help="Seconds per claim.")
-@click.option("--jobs", "-j", default=1, show_default=True, type=click.IntRange(1, 64), help="Claims checked at once.")
+@click.option("--samples", default=DEFAULTS.samples, show_default=True, type=click.IntRange(1, 100_000), help="Valid sample points per claim.")
+@click.option("--seed", default=DEFAULTS.seed, show_default=True, type=int, help="Seed of the sampler (runs are reproducible).")
+@click.option("--timeout", default=DEFAULTS.timeout, show_default=True, type=click.FloatRange(min=0.5), help="Seconds per claim.")
+@click.option("--jobs", "-j", default=DEFAULT_JOBS, show_default=True, type=click.IntRange(1, 64), help="Claims checked at once.")
 @click.option("-k", "pattern", help="Only claims whose id (file stem/claim id) contains this, or matches this glob.")
 @click.option("--kind", type=click.Choice(sorted(all_kinds())), help="Only claims of this kind.")
-@click.option("--backend", type=click.Choice(backends.CHOICES), default="both", show_default=True,
+@click.option("--backend", type=click.Choice(BACKEND_CHOICES), default=DEFAULT_BACKEND, show_default=True,
               help="The computer algebra: SymPy, Maxima, or both (both: every installed one).")
 def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pattern, kind, backend):
     """Check the claims under PATHS (default: problems/)."""
+    from harness import backends
+    from harness.report import json_report as reports
+    from harness.runner import run_claims
     try:
         chosen = backends.choose(backend)
     except backends.BackendUnavailable as exc:
@@ -93,13 +98,14 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
     if junit_path:
         reports.write_junit(junit_path, results, seconds)
     if html_dir:
-        from harness.report_html import write_html
+        from harness.report import write_html
         err.print(f"HTML report: {write_html(html_dir, report)}", soft_wrap=True)
     _print_summary(results, report["summary"], seconds, notice)
     sys.exit(0 if report["summary"]["mismatches"] == 0 else 1)
 
 
 def _print_summary(results, totals, seconds, notice=None):
+    from harness.report.json_report import failure_text
     mismatches = [r for r in results if not r["ok"]]
     if mismatches:
         table = Table(title="Claims that do not meet their expectation", show_lines=True)
@@ -107,7 +113,7 @@ def _print_summary(results, totals, seconds, notice=None):
             table.add_column(column, overflow="fold")
         for r in mismatches:
             table.add_row(*map(Text, (r["id"], "holds" if r["expect"] else "refuted", r["verdict"],
-                                      reports.failure_text(r))))
+                                      failure_text(r))))
         out.print(table)
     counts = Table(title=f"{totals['total']} claims in {seconds:.1f} s")
     for column in ("proved", "numeric", "refuted", "conflict", "inconclusive", "error", "ok", "mismatches"):
@@ -118,7 +124,7 @@ def _print_summary(results, totals, seconds, notice=None):
     out.print(f"errata confirmed: {totals['errata_confirmed']}")
     rates = totals.get("proof_rates")
     if rates and rates["claims"]:
-        shown = [f"{backends.title(name)} alone {n}" for name, n in rates["alone"].items()]
+        shown = [f"{backend_title(name)} alone {n}" for name, n in rates["alone"].items()]
         if len(shown) > 1:
             shown.append(f"together {rates['together']}")
         out.print(f"proved, of the {rates['claims']} claims expected to hold that have an equality to prove: "
@@ -133,7 +139,8 @@ def _print_summary(results, totals, seconds, notice=None):
 @click.option("--github", is_flag=True, help="Print a GitHub Actions ::error annotation for each mismatch.")
 def report(results, html_dir, github):
     """Render a saved JSON report (from `claimcheck run --json`)."""
-    from harness.report_html import annotations, write_html
+    from harness.report import annotations, write_html
+    from harness.report.json_report import summary
     try:
         data = json.loads(open(results, encoding="utf-8").read())
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
@@ -148,7 +155,7 @@ def report(results, html_dir, github):
         for line in annotations(data):
             click.echo(line)
     if not html_dir and not github:
-        summary = data.get("summary") or reports.summary(data["claims"])
+        summary = data.get("summary") or summary(data["claims"])
         run = data.get("run") or {}
         _print_summary(data["claims"], summary, run.get("seconds") or 0.0, run.get("notice"))
 
@@ -172,7 +179,7 @@ def kinds():
 
 
 @main.command("schema")
-@click.option("--write", is_flag=True, help="Rewrite the shipped harness/claim.schema.json.")
+@click.option("--write", is_flag=True, help="Rewrite the shipped harness/language/claim.schema.json.")
 def schema_command(write):
     """Print the JSON Schema of the claim format."""
     text = json.dumps(schema.full_schema(), indent=2) + "\n"

@@ -8,56 +8,18 @@ from __future__ import annotations
 
 import time
 import zlib
-from dataclasses import dataclass, field
+from typing import Any
 
-import sympy as sp
-
-from harness import backends, numeric, sampling, symbolic
-from harness.errors import SpecError
-from harness.jet import to_jet
-from harness.verdicts import Outcome, Part, Verdict
-
-
-@dataclass
-class Settings:
-    samples: int = 100
-    seed: int = 0
-    timeout: float = 60.0
-    backends: tuple = field(default_factory=backends.choose)  # every installed backend unless chosen
-
-    @property
-    def symbolic_budget(self):
-        """Seconds of symbolic work per claim and backend, whatever other backends run, so that a
-        backend proves the same claims alone as beside another. The rest of the timeout is sampling's."""
-        return self.timeout * 0.35
-
-    @property
-    def per_strategy(self):
-        return max(1.0, self.timeout * 0.2)
-
-
-@dataclass
-class Comparison:
-    """lhs_i = rhs_i for every pair: one part of a claim, with one verdict."""
-
-    label: str
-    pairs: list
-    rel_tol: object = numeric.REL_TOL
-    abs_tol: object = numeric.ABS_TOL
-
-
-def pairs_of(lhs, rhs):
-    """Scalar pairs of two scalars or two equal-shaped matrices."""
-    lm, rm = isinstance(lhs, sp.MatrixBase), isinstance(rhs, sp.MatrixBase)
-    if not lm and not rm:
-        return [(lhs, rhs)]
-    if lm and rm and lhs.shape == rhs.shape:
-        return list(zip(lhs, rhs))
-    if lm and not rm and rhs == 0:
-        return [(x, sp.Integer(0)) for x in lhs]
-    shape = lambda m: "x".join(map(str, m.shape)) if isinstance(m, sp.MatrixBase) else "scalar"
-    raise SpecError(f"the two sides have different shapes: {shape(lhs)} and {shape(rhs)}")
-
+from harness import backends
+from harness.backends.result import SymbolicResult
+from harness.language.errors import SpecError
+from harness.language.jet import to_jet
+from harness.language.kinds import Comparison
+from harness.language.verdicts import Outcome, Part, Verdict
+from harness.limits import StrategyTimeout, time_limit
+from harness.numeric import evaluation as numeric
+from harness.numeric import sampling
+from harness.settings import Settings, backend_title
 
 QUICK_SECONDS = 2.0  # per part and backend, in the first, cheap pass
 WALL_SHARE = 0.85   # symbolic work must end within this share of --timeout, in wall time: on a slow machine a
@@ -68,24 +30,24 @@ class Engine:
     def __init__(self, claim, settings: Settings):
         self.claim = claim
         self.table = claim.problem.table
-        self.settings = settings
-        self.backends = [backends.BACKENDS[name] for name in settings.backends]
+        self.settings = settings = backends.resolve(settings)
+        self.backends = [backends.BACKENDS[name] for name in settings.backends or ()]
         self.spent = {b.name: 0.0 for b in self.backends}  # symbolic seconds, each in its backend's clock
         self.started = time.monotonic()
         self.seed = zlib.crc32(f"{settings.seed}:{claim.global_id}".encode())
 
-    def symbolic_left(self, backend):
+    def symbolic_left(self, backend: backends.Backend) -> float:
         """Symbolic seconds left to a backend for this claim: sampling time does not count against it,
         but no more than the claim's wall time allows (a budget second may take up to wall_per_second)."""
         wall = self.settings.timeout * WALL_SHARE - (time.monotonic() - self.started)
         return min(self.settings.symbolic_budget - self.spent[backend.name], wall / backend.wall_per_second)
 
-    def jet(self, expr):
+    def jet(self, expr: Any) -> Any:
         return to_jet(expr)
 
     # equalities --------------------------------------------------------------
 
-    def compare(self, comparisons, what="part"):
+    def compare(self, comparisons: list[Comparison], what: str = "part") -> Outcome:
         """A verdict per comparison. The cheap strategies go over every part first, so that one hard
         part (a derivation's first step, say) cannot spend the symbolic time of all the easy ones."""
         where = [self.jet(c) for c in self.claim.where]
@@ -108,7 +70,8 @@ class Engine:
     def decide(self, comparison: Comparison) -> Part:
         return self.compare([comparison]).parts[0]
 
-    def prove(self, backend, differences, where, quick=False, budget=None):
+    def prove(self, backend: backends.Backend, differences: list, where: list, quick: bool = False,
+              budget: float | None = None) -> SymbolicResult:
         """All differences zero, for one backend? (quick: its cheap strategies only, briefly)"""
         left = max(0.0, self.symbolic_left(backend))
         if quick:
@@ -119,7 +82,7 @@ class Engine:
         self.spent[backend.name] += result.seconds
         return result
 
-    def sample(self, lhs, rhs, where, comparison):
+    def sample(self, lhs: list, rhs: list, where: list, comparison: Comparison) -> sampling.SearchResult:
         exprs, families = sampling.concretize(lhs + rhs + [c for c in where], self.table)
         n = len(lhs)
         values, conditions = exprs[:2 * n], exprs[2 * n:]
@@ -135,14 +98,14 @@ class Engine:
                 v = evaluator(point)
             except numeric.InvalidPoint:
                 return None
-            bad = [i for i in range(n) if not numeric.close(v[i], v[n + i], comparison.rel_tol, comparison.abs_tol)]
+            bad = [i for i in range(n) if not numeric.close(v[i], v[n + i])]
             if not bad:
                 return True
             try:  # confirm at higher precision before calling it a counterexample
                 v50 = evaluator(point, numeric.CONFIRM_DPS)
             except numeric.InvalidPoint:
                 return None
-            confirmed = [i for i in bad if not numeric.close(v50[i], v50[n + i], comparison.rel_tol, comparison.abs_tol)]
+            confirmed = [i for i in bad if not numeric.close(v50[i], v50[n + i])]
             if not confirmed:
                 return None  # a precision artefact, not a counterexample: do not count this point
             i = confirmed[0]
@@ -216,7 +179,7 @@ class Engine:
 
     # single numbers ------------------------------------------------------------
 
-    def value(self, label, expr, target, rel_tol, abs_tol):
+    def value(self, label: str, expr: Any, target: Any, rel_tol: Any, abs_tol: Any) -> Part:
         """A numeric answer: expr and target evaluated at 30+ digits, compared with the tolerance."""
         start = time.perf_counter()
         exprs = [self.jet(expr), self.jet(target)]
@@ -224,11 +187,11 @@ class Engine:
         if free:
             raise SpecError(f"a value claim must fix every symbol with 'given'; free: {', '.join(map(str, free))}")
         try:
-            with symbolic.time_limit(max(1.0, self.settings.timeout * 0.8)):
+            with time_limit(max(1.0, self.settings.timeout * 0.8)):
                 computed, expected = numeric.Evaluator(exprs, [])({}, numeric.CONFIRM_DPS)
         except numeric.InvalidPoint as exc:
             return Part(label, Verdict.ERROR, f"cannot evaluate: {exc}")
-        except symbolic.StrategyTimeout:
+        except StrategyTimeout:
             return Part(label, Verdict.INCONCLUSIVE, "numeric evaluation timed out")
         seconds = time.perf_counter() - start
         ok = numeric.close(computed, expected, rel_tol, abs_tol)
@@ -242,7 +205,7 @@ class Engine:
 
     # a quantity that must not vanish identically -----------------------------------
 
-    def nonvanishing(self, label, expr):
+    def nonvanishing(self, label: str, expr: Any) -> Part:
         """Holds when expr is not identically zero: a sample point where it is nonzero."""
         e = self.jet(expr)
         proofs = [self.prove(b, [e], [], budget=5.0) for b in self.backends]
@@ -289,4 +252,4 @@ class Engine:
 
 def _by(results):
     """'SymPy (expand) and Maxima (ratsimp)': the backends of these results, with their strategies."""
-    return " and ".join(f"{backends.title(r.backend)} ({r.strategy})" for r in results)
+    return " and ".join(f"{backend_title(r.backend)} ({r.strategy})" for r in results)

@@ -22,20 +22,21 @@ from pathlib import Path
 import pytest
 import yaml
 
+from harness.settings import BACKEND_CHOICES, DEFAULT_BACKEND, DEFAULTS, Settings
+
 SUFFIXES = (".yaml", ".yml")
 
 
 def pytest_addoption(parser):
     group = parser.getgroup("claimcheck", "claimcheck claims (YAML specs collected as tests)")
-    group.addoption("--claim-samples", type=int, default=100, metavar="N",
-                    help="valid sample points per claim (default 100)")
-    group.addoption("--claim-seed", type=int, default=0, metavar="N",
-                    help="seed of the sampler (default 0; the same seed gives the same verdicts)")
-    group.addoption("--claim-timeout", type=float, default=60.0, metavar="S",
-                    help="seconds per claim (default 60); a claim that runs over is inconclusive")
-    from harness.backends import CHOICES
-    group.addoption("--claim-backend", choices=CHOICES, default="both",
-                    help="the computer algebra (default both: every installed backend)")
+    group.addoption("--claim-samples", type=int, default=DEFAULTS.samples, metavar="N",
+                    help=f"valid sample points per claim (default {DEFAULTS.samples})")
+    group.addoption("--claim-seed", type=int, default=DEFAULTS.seed, metavar="N",
+                    help=f"seed of the sampler (default {DEFAULTS.seed}; the same seed gives the same verdicts)")
+    group.addoption("--claim-timeout", type=float, default=DEFAULTS.timeout, metavar="S",
+                    help=f"seconds per claim (default {DEFAULTS.timeout:g}); a claim that runs over is inconclusive")
+    group.addoption("--claim-backend", choices=BACKEND_CHOICES, default=DEFAULT_BACKEND,
+                    help=f"the computer algebra (default {DEFAULT_BACKEND}: every installed backend)")
 
 
 _SLOTS, _BACKENDS = pytest.StashKey(), pytest.StashKey()
@@ -116,8 +117,8 @@ class ClaimMismatch(Exception):
 
 class ClaimFile(pytest.File):
     def collect(self):
-        from harness.errors import SpecError
-        from harness.spec import load_problem
+        from harness.language.errors import SpecError
+        from harness.language.spec import load_problem
 
         try:
             problem = load_problem(self.path)
@@ -135,7 +136,6 @@ class ClaimItem(pytest.Item):
         self.extra_keyword_matches.add(claim.kind)
 
     def runtest(self):
-        from harness.engine import Settings
         from harness.runner import run_claims
 
         option = self.config.getoption
@@ -161,7 +161,7 @@ class ClaimItem(pytest.Item):
 
 def failure_report(result):
     """The text pytest shows for a claim that does not meet its expectation."""
-    from harness.reports import failure_text
+    from harness.report.json_report import failure_text
 
     expected = "holds" if result["expect"] else "is refuted (an erratum)"
     lines = [f"expected: the claim {expected}; verdict: {result['verdict']}", failure_text(result)]
@@ -194,7 +194,7 @@ class VerdictTally:
     def pytest_terminal_summary(self, terminalreporter):
         if not self.verdicts:
             return
-        from harness.verdicts import Verdict
+        from harness.language.verdicts import Verdict
 
         total = sum(self.verdicts.values())
         parts = ", ".join(f"{self.verdicts[str(v)]} {v}" for v in Verdict if self.verdicts[str(v)])

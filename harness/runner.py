@@ -14,19 +14,22 @@ import time
 import traceback
 from collections import deque
 from multiprocessing.connection import wait
+from typing import Any, Callable
 
-from checks import all_kinds
-from harness.backends import WorkerSlots
-from harness.engine import Engine, Settings
-from harness.errors import SpecError
-from harness.jet import evaluate_all
-from harness.math_render import claim_math
-from harness.verdicts import Outcome, Verdict, is_ok
+from harness.backends import WorkerSlots, resolve
+from harness.engine import Engine
+from harness.language.errors import SpecError
+from harness.language.jet import evaluate_all
+from harness.language.kinds import all_kinds
+from harness.language.spec import Claim
+from harness.language.verdicts import Outcome, Verdict, is_ok
+from harness.report.mathml import claim_math
+from harness.settings import Settings
 
 MEMORY_LIMIT = 6 * 1024 ** 3  # bytes of address space per worker
 
 
-def check_claim(claim, settings: Settings) -> Outcome:
+def check_claim(claim: Claim, settings: Settings) -> Outcome:
     """The claim's kind decides it; any failure of the check becomes an `error` verdict."""
     check = all_kinds()[claim.kind].check
     try:
@@ -45,7 +48,7 @@ def check_claim(claim, settings: Settings) -> Outcome:
         return Outcome.error(f"{type(exc).__name__}: {exc} (at {os.path.basename(frame.filename)}:{frame.lineno})")
 
 
-def record(claim, outcome: Outcome, seconds: float, backends=()) -> dict:
+def record(claim: Claim, outcome: Outcome, seconds: float, backends: tuple[str, ...] | None = ()) -> dict:
     """One claim's entry in the JSON report."""
     return {
         "id": claim.global_id,
@@ -81,72 +84,99 @@ def _worker(connection, claim, settings):
     connection.close()
 
 
-def run_claims(claims, settings: Settings, jobs: int = 1, on_done=None, slots: WorkerSlots | None = None) -> list[dict]:
+def run_claims(claims: list[Claim], settings: Settings, jobs: int = 1, on_done: Callable[[dict], Any] | None = None,
+               slots: WorkerSlots | None = None) -> list[dict]:
     """Results in the order of `claims`. on_done(result) is called as each claim finishes.
 
     slots: backend processes kept by the caller across calls (at least `jobs` of them); by default
     the run starts its own and stops them at the end.
     """
-    context = multiprocessing.get_context("fork")
-    pending = deque(enumerate(claims))
-    jobs = max(1, jobs)
-    free_slots = list(range(jobs))
-    running = {}  # connection -> (index, claim, process, started, slot)
-    results = [None] * len(claims)
+    settings = resolve(settings)
     owned = slots is None
-    slots = WorkerSlots(settings.backends, jobs) if owned else slots
-
-    def finish(index, result):
-        results[index] = result
-        if on_done:
-            on_done(result)
-
-    def release(slot, clean):
-        slots.returned(slot, clean)
-        free_slots.append(slot)
-
+    pool = _Pool(settings, max(1, jobs), WorkerSlots(settings.backends, max(1, jobs)) if owned else slots, on_done)
     try:
-        while pending or running:
-            while pending and free_slots:
-                index, claim = pending.popleft()
-                slot = free_slots.pop()
-                receiver, sender = context.Pipe(duplex=False)
-                slots.lend(slot)
-                process = context.Process(target=_worker, args=(sender, claim, settings), daemon=True)
-                process.start()
-                sender.close()
-                running[receiver] = (index, claim, process, time.perf_counter(), slot)
-            now = time.perf_counter()
-            next_deadline = min(started + settings.timeout for _, _, _, started, _ in running.values())
-            for connection in wait(list(running), timeout=max(0.0, next_deadline - now)):
-                index, claim, process, started, slot = running.pop(connection)
-                try:
-                    result = connection.recv()
-                    clean = True
-                except (EOFError, OSError):
-                    process.join()
-                    result = record(claim, Outcome.error(f"the worker died (exit code {process.exitcode})"),
-                                    time.perf_counter() - started)
-                    clean = False
-                connection.close()
-                process.join()
-                release(slot, clean)
-                finish(index, result)
-            now = time.perf_counter()
-            for connection, (index, claim, process, started, slot) in list(running.items()):
-                if now - started >= settings.timeout:
-                    process.kill()
-                    process.join()
-                    connection.close()
-                    del running[connection]
-                    release(slot, clean=False)
-                    outcome = Outcome(Verdict.INCONCLUSIVE, f"timed out after {settings.timeout:g} s")
-                    finish(index, record(claim, outcome, now - started))
+        return pool.run(claims)
     finally:
-        for _, _, process, _, slot in running.values():
-            process.kill()
+        pool.stop(owned)
+
+
+@dataclasses.dataclass
+class _Running:
+    index: int
+    claim: object
+    process: multiprocessing.process.BaseProcess
+    started: float
+    slot: int
+
+
+class _Pool:
+    """At most `jobs` forked workers, each lent the backend processes of its slot."""
+
+    def __init__(self, settings, jobs, slots, on_done):
+        self.settings, self.slots, self.on_done = settings, slots, on_done
+        self.context = multiprocessing.get_context("fork")
+        self.free_slots = list(range(jobs))
+        self.running = {}  # connection -> _Running
+        self.results = []
+
+    def run(self, claims):
+        pending = deque(enumerate(claims))
+        self.results = [None] * len(claims)
+        while pending or self.running:
+            while pending and self.free_slots:
+                self.start(*pending.popleft())
+            deadline = min(r.started + self.settings.timeout for r in self.running.values())
+            for connection in wait(list(self.running), timeout=max(0.0, deadline - time.perf_counter())):
+                self.collect(connection)
+            self.stop_overdue()
+        return self.results
+
+    def start(self, index, claim):
+        slot = self.free_slots.pop()
+        receiver, sender = self.context.Pipe(duplex=False)
+        self.slots.lend(slot)
+        process = self.context.Process(target=_worker, args=(sender, claim, self.settings), daemon=True)
+        process.start()
+        sender.close()
+        self.running[receiver] = _Running(index, claim, process, time.perf_counter(), slot)
+
+    def collect(self, connection):
+        """The result of a worker that has ended, or an error if it died without one."""
+        r = self.running.pop(connection)
+        try:
+            result, clean = connection.recv(), True
+        except (EOFError, OSError):
+            r.process.join()
+            result = record(r.claim, Outcome.error(f"the worker died (exit code {r.process.exitcode})"),
+                            time.perf_counter() - r.started)
+            clean = False
+        connection.close()
+        r.process.join()
+        self.finish(r, result, clean)
+
+    def stop_overdue(self):
+        now = time.perf_counter()
+        for connection, r in list(self.running.items()):
+            if now - r.started >= self.settings.timeout:
+                r.process.kill()
+                r.process.join()
+                connection.close()
+                del self.running[connection]
+                outcome = Outcome(Verdict.INCONCLUSIVE, f"timed out after {self.settings.timeout:g} s")
+                self.finish(r, record(r.claim, outcome, now - r.started), clean=False)
+
+    def finish(self, r, result, clean):
+        self.slots.returned(r.slot, clean)
+        self.free_slots.append(r.slot)
+        self.results[r.index] = result
+        if self.on_done:
+            self.on_done(result)
+
+    def stop(self, owned):
+        """Kill what still runs (an interrupted run); close the slots if the run started them."""
+        for r in self.running.values():
+            r.process.kill()
             if not owned:  # the caller's slots outlive this run: make them whole again
-                slots.returned(slot, clean=False)
+                self.slots.returned(r.slot, clean=False)
         if owned:
-            slots.close()
-    return results
+            self.slots.close()

@@ -5,13 +5,14 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from conftest import load_case_file
-from harness import backends, maxima
-from harness.engine import Settings
+
+from harness import backends
+from harness.backends import maxima
+from harness.backends.result import SymbolicResult
+from harness.language.spec import load_library, load_problem
 from harness.runner import run_claims
-from harness.spec import load_library, load_problem
-from harness.symbolic import SymbolicResult
+from harness.settings import Settings
 
 HERE = Path(__file__).parent
 needs_maxima = pytest.mark.skipif(not maxima.available(), reason="maxima is not installed")

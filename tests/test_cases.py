@@ -1,10 +1,10 @@
 """Every claim kind on true and false examples: tests/cases/*.yaml."""
 
 import pytest
-
 from conftest import CASES, load_case_file
-from harness.engine import Settings
+
 from harness.runner import run_claims
+from harness.settings import Settings
 
 CASE_FILES = sorted(CASES.glob("*.yaml"))
 
@@ -40,7 +40,7 @@ def test_case_file(path):
 
 
 def test_every_kind_has_a_true_and_a_false_case():
-    from checks import all_kinds
+    from harness.language.kinds import all_kinds
     seen = {}
     for path in CASE_FILES:
         problem, expectations = load_case_file(path)

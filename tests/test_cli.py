@@ -6,7 +6,7 @@ import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from harness import schema
+from harness.language import schema
 
 ROOT = Path(__file__).parent.parent
 
@@ -30,12 +30,12 @@ def test_run_exits_0_on_the_library_and_writes_reports(tmp_path):
         assert set(claim) >= {"id", "file", "kind", "expect", "verdict", "ok", "source", "text", "steps",
                               "counterexample", "detail", "seconds"}
     kinds = {c["kind"] for c in report["claims"]}
-    from checks import all_kinds
+    from harness.language.kinds import all_kinds
     assert kinds == set(all_kinds()), "problems/ must hold a claim of every kind"
     suites = ET.parse(tmp_path / "r.xml").getroot()
     assert int(suites.get("tests")) == summary["total"] and suites.get("failures") == "0"
     # the proof rate of each backend alone and of the backends together, over the whole library
-    from harness import maxima
+    from harness.backends import maxima
     assert report["run"]["backends"] == (["sympy", "maxima"] if maxima.available() else ["sympy"])
     rates = summary["proof_rates"]
     assert rates["claims"] > 400 and set(rates["alone"]) == set(report["run"]["backends"])

@@ -29,7 +29,7 @@ def test_readme_example_is_the_library_file():
 
 
 def test_readme_lists_every_kind():
-    from checks import all_kinds
+    from harness.language.kinds import all_kinds
     text = (ROOT / "README.md").read_text()
     for name in all_kinds():
         assert f"| `{name}` |" in text, name

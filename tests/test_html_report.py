@@ -14,12 +14,12 @@ import pytest
 import sympy as sp
 import yaml
 
-from harness import reports
-from harness.engine import Settings
-from harness.math_render import claim_math
-from harness.report_html import annotations, render_html, write_html
-from harness.report_html.page import safe_mathml
-from harness.spec import build_problem
+from harness.language.spec import build_problem
+from harness.report import annotations, render_html, write_html
+from harness.report import json_report as reports
+from harness.report.html import safe_mathml
+from harness.report.mathml import claim_math
+from harness.settings import Settings
 
 ROOT = Path(__file__).parent.parent
 
@@ -115,7 +115,7 @@ def synthetic_report(tmp_path, maxima=True):
     results = []
     for claim in problem.claims:
         verdict, steps, failing, example = OUTCOMES[claim.id]
-        from harness.verdicts import Verdict, is_ok
+        from harness.language.verdicts import Verdict, is_ok
         parts = None
         if steps:
             parts = [{"label": label, "verdict": v, "detail": f"{label}: {v}",
@@ -226,7 +226,7 @@ claims:
 
 
 def test_a_huge_expression_falls_back_to_text(monkeypatch, tmp_path):
-    import harness.math_render as math_render
+    import harness.report.mathml as math_render
     monkeypatch.setattr(math_render, "MAX_MATHML", 100)
     problem = build_problem(yaml.safe_load(SPEC), tmp_path / "x.yaml")
     entry = claim_math(problem.claims[1])[0]
@@ -354,7 +354,7 @@ def test_a_real_run_writes_the_html_report(tmp_path):
 # -- in a real browser -------------------------------------------------------------------------------------------
 
 def chromium_or_skip():
-    from harness.report_html.browser import find_chromium
+    from harness.report.browser import find_chromium
     found = find_chromium()
     if found is None and os.geteuid() == 0 and shutil.which("apt-get"):
         env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
@@ -376,7 +376,7 @@ VISIBLE = "[...document.querySelectorAll('article.card')].filter(c => !c.hidden)
 
 
 def test_the_page_in_a_headless_browser(report, tmp_path):
-    from harness.report_html.browser import Browser
+    from harness.report.browser import Browser
     executable = chromium_or_skip()
     page_path = write_html(tmp_path / "html", report)
     ids = {c["verdict"]: [] for c in report["claims"]}
@@ -461,7 +461,7 @@ def test_problems_are_in_natural_order(report):
 
 
 def test_an_iterated_integral_ends_with_the_innermost_differential_first():
-    from harness.math_render import PhysicsMathMLPrinter
+    from harness.report.mathml import PhysicsMathMLPrinter
 
     x, y, a = sp.symbols("x y a")
     mathml = PhysicsMathMLPrinter().doprint(sp.Integral(sp.Integral(x * y, (y, 0, a - x)), (x, 0, a)))

@@ -1,4 +1,4 @@
-"""The Maxima backend (harness/maxima.py): translation, the long-lived process, prove_zero.
+"""The Maxima backend (harness/backends/maxima/): translation, the long-lived process, prove_zero.
 
 The translation is checked numerically: for the library's expressions (problems/ and
 tests/cases/, collected in jet form through the real loader and the kinds' checks) and
@@ -15,16 +15,20 @@ import time
 from fractions import Fraction
 from pathlib import Path
 
+import maxima_eval
 import mpmath
 import pytest
 import sympy as sp
 import yaml
 from sympy.core.function import AppliedUndef
 
-from harness import maxima, numeric, symbolic, vocabulary
-from harness.maxima import MaximaCrashed, MaximaTimeout, MaximaTranslationError, NameTable, to_maxima
-from harness.parser import ExpressionParser
-from harness.symbols import SymbolTable
+from harness.backends import maxima
+from harness.backends import sympy_ladder as symbolic
+from harness.backends.maxima import MaximaCrashed, MaximaTimeout, MaximaTranslationError, NameTable, to_maxima
+from harness.language import vocabulary
+from harness.language.parser import ExpressionParser
+from harness.language.symbols import SymbolTable
+from harness.numeric import evaluation as numeric
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = yaml.safe_load((Path(__file__).parent / "maxima_corpus.yaml").read_text(encoding="utf-8"))
@@ -66,12 +70,14 @@ def draw(declaration, rng):
 
 def library_pairs():
     """(claim, lhs, rhs) in jet form for every comparison the library's checks make."""
-    from checks import all_kinds
     from conftest import load_case_file
-    from harness.engine import Engine, Settings
-    from harness.errors import SpecError
-    from harness.spec import load_problem
-    from harness.verdicts import Outcome, Part, Verdict
+
+    from harness.engine import Engine
+    from harness.language.errors import SpecError
+    from harness.language.kinds import all_kinds
+    from harness.language.spec import load_problem
+    from harness.language.verdicts import Outcome, Part, Verdict
+    from harness.settings import Settings
 
     class Recorder(Engine):
         """An engine that records what it is asked to decide instead of deciding it."""
@@ -223,7 +229,7 @@ def _check_numeric(expr, declarations, rng, points=2, attempts=8):
         except numeric.InvalidPoint:
             continue
         try:
-            value = maxima.evaluate(expr, point, dps=30)
+            value = maxima_eval.evaluate(expr, point, dps=30)
         except MaximaTimeout:  # Maxima found no value in time (an integral it cannot do): no verdict on the translation
             return None
         assert agree(expected, value), f"{expr} at {point}: mpmath {expected}, maxima {value}"
@@ -275,8 +281,8 @@ def test_levi_civita_and_kronecker_delta_values():
     eps = sp.LeviCivita(i, j, k)
     for values in [(1, 2, 3), (2, 1, 3), (3, 1, 2), (1, 1, 2), (3, 2, 1)]:
         point = dict(zip((i, j, k), values))
-        assert maxima.evaluate(eps, point) == sp.LeviCivita(*values)
-        assert maxima.evaluate(sp.KroneckerDelta(i, j), point) == (1 if values[0] == values[1] else 0)
+        assert maxima_eval.evaluate(eps, point) == sp.LeviCivita(*values)
+        assert maxima_eval.evaluate(sp.KroneckerDelta(i, j), point) == (1 if values[0] == values[1] else 0)
 
 
 # --------------------------------------------------------------------------------------

@@ -3,10 +3,10 @@
 import pytest
 import sympy as sp
 
-from harness.errors import SpecError
-from harness.jet import evaluate_derivatives
-from harness.parser import ExpressionParser
-from harness.symbols import SymbolTable
+from harness.language.errors import SpecError
+from harness.language.jet import evaluate_derivatives
+from harness.language.parser import ExpressionParser
+from harness.language.symbols import SymbolTable
 
 
 @pytest.fixture
@@ -130,7 +130,7 @@ def test_calculus_waits_for_the_worker(parser):
 
 def test_a_matrix_exponential_waits_for_the_worker(parser):
     # The exponential of a symbolic 3x3 matrix takes SymPy minutes: parsing builds it unevaluated.
-    from harness.vocabulary import MatrixExpEntry
+    from harness.language.vocabulary import MatrixExpEntry
 
     x, m = parser.table.names["x"], parser.table.names["m"]
     a = parser.expression("exp(Matrix([[0, -x, m], [x, 0, -m*x], [-m, m*x, x]]))")

@@ -173,7 +173,7 @@ def test_the_project_tests_collect_no_claims():
     assert not [line for line in result.stdout.splitlines() if ".yaml::" in line or ".yml::" in line]
 
 
-@pytest.mark.skipif(not __import__("harness.maxima").maxima.available(), reason="maxima is not installed")
+@pytest.mark.skipif(not __import__("harness.backends.maxima").maxima.available(), reason="maxima is not installed")
 def test_one_maxima_serves_the_whole_session(project, tmp_path):
     import os
     log = tmp_path / "starts.log"

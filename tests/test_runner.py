@@ -7,14 +7,13 @@ import sys
 from pathlib import Path
 
 import pytest
-
-import checks
-from checks import Kind
-from harness.engine import Settings
-from harness.runner import run_claims
-from harness.spec import load_problem
-
 from conftest import load_case_file
+
+from harness.language import kinds
+from harness.language.kinds import Kind
+from harness.language.spec import load_problem
+from harness.runner import run_claims
+from harness.settings import Settings
 
 HERE = Path(__file__).parent
 
@@ -36,9 +35,9 @@ def crashing_kind():
     def check(claim, engine):
         os._exit(3)  # what a segfault in a CAS looks like from outside
 
-    checks.KINDS["identity-crash"] = Kind("identity-crash", check, {}, "crashes")
+    kinds.KINDS["identity-crash"] = Kind("identity-crash", check, {}, "crashes")
     yield
-    del checks.KINDS["identity-crash"]
+    del kinds.KINDS["identity-crash"]
 
 
 def test_a_crashing_claim_costs_that_claim_only(crashing_kind):
@@ -73,7 +72,7 @@ def test_a_time_limit_holds_even_when_python_swallows_the_alarm():
     import gc
     import time
 
-    from harness import symbolic
+    from harness import limits as symbolic
 
     def callback(phase, info):  # every exception raised while it runs is printed and dropped
         sum(range(200))
@@ -97,7 +96,7 @@ def test_a_time_limit_holds_when_the_alarm_lands_in_a_finalizer(monkeypatch):
     import sys
     import time
 
-    from harness import symbolic
+    from harness import limits as symbolic
 
     dropped = []
     monkeypatch.setattr(sys, "unraisablehook", lambda unraisable: dropped.append(unraisable.exc_type))

@@ -12,7 +12,7 @@ import functools
 import mpmath
 import sympy as sp
 
-from harness.errors import SpecError
+from harness.language.errors import SpecError
 
 CONSTANTS = {"pi": sp.pi, "E": sp.E, "I": sp.I, "oo": sp.oo}
 

@@ -1,4 +1,4 @@
-"""Render a JSON report (the dict that harness.reports.json_report makes) as one HTML page."""
+"""Render a JSON report (the dict that harness.report.json_report.json_report makes) as one HTML page."""
 
 from __future__ import annotations
 
@@ -10,9 +10,9 @@ from pathlib import Path
 import jinja2
 from markupsafe import Markup, escape
 
-from harness.backends import title
-from harness.reports import proof_rates
-from harness.verdicts import Verdict
+from harness.language.verdicts import Verdict
+from harness.report.json_report import proof_rates
+from harness.settings import backend_title as title
 
 VERDICTS = [str(v) for v in Verdict]
 COLORS = {"proved": "#1a7f37", "numeric": "#4c9f70", "refuted": "#cf222e", "conflict": "#8250df",
@@ -53,7 +53,7 @@ def safe_mathml(markup):
 
 
 def _environment():
-    env = jinja2.Environment(loader=jinja2.PackageLoader("harness", "templates"),
+    env = jinja2.Environment(loader=jinja2.PackageLoader("harness.report", "templates"),
                              autoescape=jinja2.select_autoescape(["html", "j2"], default=True),
                              trim_blocks=True, lstrip_blocks=True, undefined=jinja2.StrictUndefined)
     env.filters["seconds"] = _seconds

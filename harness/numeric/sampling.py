@@ -12,13 +12,14 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 from itertools import combinations_with_replacement
+from typing import Any
 
 import sympy as sp
 from hypothesis import HealthCheck, Phase, Verbosity, given, reject, seed, settings
 from hypothesis import strategies as st
 from hypothesis.errors import HypothesisException
 
-from harness.symbols import Declaration
+from harness.language.symbols import Declaration
 
 GRID = 10_000  # reals are drawn on a grid of 1e-4: no subnormal trouble, exact in decimal
 # Values a counterexample shrinks to first, so that it reads "a = 1, b = 2", not "a = 0.0001".
@@ -122,8 +123,10 @@ class _Found(Exception):
 class SearchResult:
     valid: int
     point: dict | None = None   # the shrunk counterexample, symbol -> value
-    info: object = None         # what the probe said of it
+    info: Any = None            # what the probe said of it
     error: str | None = None
+    needed: int = 0             # valid points the engine asks for (fewer when the domain is small)
+    counterexample: dict | None = None  # the point as the report shows it
 
 
 def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: bool = True) -> SearchResult:

@@ -7,56 +7,16 @@ or "unknown" (no strategy decided within its time).
 
 from __future__ import annotations
 
-import gc
-import signal
 import time
-from contextlib import contextmanager
-from dataclasses import dataclass
 
 import sympy as sp
 
-from harness.vocabulary import MatrixExpEntry
+from harness.backends.result import SymbolicResult
+from harness.language.vocabulary import MatrixExpEntry
+from harness.limits import StrategyTimeout, time_limit
 
 # What only doit evaluates: the ladder's first step, and never a "nonzero" before it.
 DEFERRED = (sp.Integral, sp.Sum, sp.Limit, MatrixExpEntry)
-
-
-class StrategyTimeout(BaseException):
-    """Raised inside SymPy by the alarm; a BaseException so that SymPy's own
-    `except Exception` blocks cannot swallow it."""
-
-
-RETRY = 0.05  # CPU seconds between alarms once the limit has passed
-
-
-@contextmanager
-def time_limit(seconds):
-    """Interrupt the block after `seconds` of CPU time (main thread of a worker process only).
-
-    CPU time, not wall time: on a loaded machine a strategy gets the same work done before its
-    limit, so verdicts do not depend on what else runs. The runner's wall-clock timeout still
-    bounds the whole claim.
-    """
-    if seconds <= 0:
-        raise StrategyTimeout()
-
-    def on_alarm(signum, frame):
-        raise StrategyTimeout()
-
-    # Python drops an exception raised inside a gc callback, and a pending alarm is delivered in the
-    # first Python code that runs after a long C-level collection: the callback. So no callbacks run
-    # inside the block (hypothesis's only measures gc time). An exception can still be lost in a
-    # __del__, so the alarm repeats every RETRY seconds until the block has ended.
-    callbacks = gc.callbacks[:]
-    gc.callbacks.clear()
-    previous = signal.signal(signal.SIGPROF, on_alarm)
-    signal.setitimer(signal.ITIMER_PROF, seconds, RETRY)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_PROF, 0)
-        signal.signal(signal.SIGPROF, previous)
-        gc.callbacks[:0] = callbacks
 
 
 def _rewrite_exp(d):
@@ -81,19 +41,6 @@ STRATEGIES = (
     ("rewrite_exp", _rewrite_exp),
     ("radsimp", _radsimp),
 )
-
-
-@dataclass
-class SymbolicResult:
-    result: str              # zero | nonzero | unknown
-    strategy: str | None
-    seconds: float           # CPU seconds: the budgets are CPU time, so that load does not change verdicts
-    backend: str = "sympy"
-    residue: str | None = None
-
-    def as_dict(self):
-        return {"backend": self.backend, "result": self.result, "strategy": self.strategy,
-                "seconds": round(self.seconds, 4), **({"residue": self.residue} if self.residue else {})}
 
 
 def _classify(value):
@@ -174,7 +121,7 @@ def assumptions_from(conditions, symbols):
     linear in one of its symbols, such as `t + beta < 0`, names the expression: t becomes
     n - beta with n a negative symbol. Other conditions only filter the samples.
     """
-    substitutions = {}
+    substitutions: dict = {}
     for condition in conditions:
         if not isinstance(condition, sp.core.relational.Relational) or type(condition) not in _FLAGS:
             continue

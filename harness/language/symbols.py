@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from harness.errors import SpecError
+from harness.language.errors import SpecError
 
 FLAGS = ("real", "positive", "nonnegative", "nonzero", "integer", "complex")
 DEFAULT_RANGES = {
@@ -27,7 +27,9 @@ DEFAULT_RANGES = {
     "complex": (-5.0, 5.0),
 }
 DERIVATIVE_SUFFIXES = {"_dot": 1, "_ddot": 2, "_dddot": 3}
-NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
+IDENTIFIER = r"^[A-Za-z][A-Za-z0-9_]*$"  # every name a spec declares: symbols, functions, indices, ids
+NAME = re.compile(IDENTIFIER)
+NAME_SCHEMA = {"type": "string", "pattern": IDENTIFIER}
 
 
 def derivative_name(name: str, order: int) -> str:
@@ -129,7 +131,7 @@ class SymbolTable:
             decl = decls.pop(name, Declaration(name))
             if decl.function_args is not None:
                 raise SpecError(f"coordinate {name!r} cannot also be a generic function", file=file, field=f"symbols.{name}")
-            table._add_coordinate(decl, file=file)
+            table._add_coordinate(decl)
         # Plain symbols first: a generic function's arguments must be declared before it.
         for name, decl in decls.items():
             if decl.function_args is None:
@@ -147,7 +149,7 @@ class SymbolTable:
         if isinstance(obj, sp.Symbol):
             self.declarations[obj] = decl
 
-    def _add_coordinate(self, decl, *, file):
+    def _add_coordinate(self, decl):
         symbol = sp.Symbol(decl.name, **decl.assumptions())
         self.coordinates[decl.name] = symbol
         self.names[decl.name] = symbol

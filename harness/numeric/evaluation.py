@@ -9,7 +9,7 @@ import mpmath
 import sympy as sp
 from sympy.printing.pycode import MpmathPrinter
 
-from harness.vocabulary import MatrixExpEntry, NSolve, numeric_matrix_exp
+from harness.language.vocabulary import MatrixExpEntry, NSolve, numeric_matrix_exp
 
 WORKING_DPS = 30
 CONFIRM_DPS = 50
@@ -160,7 +160,7 @@ class Evaluator:
 
     def _evalf(self, values_at_point, dps):
         # Exact values: an integer substituted as a Float puts a Sum's bound or a factorial on a pole.
-        subs = {s: _exact(v) for s, v in zip(self.symbols, values_at_point)}
+        subs = {s: exact(v) for s, v in zip(self.symbols, values_at_point)}
         values = []
         for expr in self.exprs:
             try:
@@ -185,10 +185,10 @@ class Evaluator:
         return values
 
 
-def _exact(value):
+def exact(value):
     """A sample value (int, Fraction or (re, im) pair) as an exact SymPy number."""
     if isinstance(value, tuple):
-        return _exact(value[0]) + sp.I * _exact(value[1])
+        return exact(value[0]) + sp.I * exact(value[1])
     if isinstance(value, Fraction):
         return sp.Rational(value.numerator, value.denominator)
     if isinstance(value, int):

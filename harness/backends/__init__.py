@@ -10,12 +10,14 @@ which waits without computing is cut too).
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from typing import Callable
 
-from harness import maxima, symbolic
-from harness.symbolic import SymbolicResult
+from harness.backends import maxima, sympy_ladder
+from harness.backends.result import SymbolicResult
+from harness.settings import BACKEND_CHOICES, BACKEND_NAMES, BACKEND_TITLES, Settings
 
 
 @dataclass(frozen=True)
@@ -29,22 +31,19 @@ class Backend:
     version: Callable[[], str | None]
     wall_per_second: float = 1.0  # wall seconds one second of its clock may take, at most (when it is not starved)
 
-    def rank(self, strategy):
+    def rank(self, strategy: str | None) -> int:
         order = ("trivial", "as written", "doit", "nouns") + self.strategies
         return order.index(strategy) if strategy in order else len(order)
 
 
 BACKENDS = {
-    "sympy": Backend("sympy", "SymPy", symbolic.prove, time.process_time, tuple(n for n, _ in symbolic.STRATEGIES),
-                     lambda: True, lambda: symbolic.sp.__version__),
-    "maxima": Backend("maxima", "Maxima", maxima.prove, lambda: maxima.session().charged, tuple(n for n, _ in maxima.STRATEGIES),
+    "sympy": Backend("sympy", BACKEND_TITLES["sympy"], sympy_ladder.prove, time.process_time,
+                     tuple(n for n, _ in sympy_ladder.STRATEGIES), lambda: True, lambda: sympy_ladder.sp.__version__),
+    "maxima": Backend("maxima", BACKEND_TITLES["maxima"], maxima.prove, lambda: maxima.session().charged, tuple(n for n, _ in maxima.STRATEGIES),
                       maxima.available, maxima.version, maxima.WALL_PER_CPU),
 }
-CHOICES = ("sympy", "maxima", "both")
-
-
-def title(name):
-    return BACKENDS[name].title if name in BACKENDS else name
+CHOICES = BACKEND_CHOICES
+assert tuple(BACKENDS) == BACKEND_NAMES, "harness.settings names the backends this table implements"
 
 
 class BackendUnavailable(Exception):
@@ -64,7 +63,12 @@ def choose(choice: str | None = None) -> tuple[str, ...]:
     return (choice,)
 
 
-def notice(chosen) -> str | None:
+def resolve(settings: Settings) -> Settings:
+    """The settings with their backends named: the default (None) is every installed backend."""
+    return settings if settings.backends is not None else dataclasses.replace(settings, backends=choose())
+
+
+def notice(chosen: tuple[str, ...]) -> str | None:
     """The one line a run prints, and its report shows, when a backend is missing from the default."""
     missing = [b.title for name, b in BACKENDS.items() if name not in chosen and not b.available()]
     if missing and len(chosen) == 1:
@@ -73,7 +77,8 @@ def notice(chosen) -> str | None:
     return None
 
 
-def prove_group(backend: Backend, differences, where, *, budget, per_strategy, quick=False) -> SymbolicResult:
+def prove_group(backend: Backend, differences: list, where: list, *, budget: float, per_strategy: float,
+                quick: bool = False) -> SymbolicResult:
     """Are all the differences zero? One result for the group, within `budget` seconds of the backend's clock."""
     start = backend.clock()
     used = []
@@ -93,23 +98,23 @@ class WorkerSlots:
     the slot's workers one at a time, instead of a process per claim. After each worker the process is
     checked, and replaced if the worker was killed or left it out of step."""
 
-    def __init__(self, chosen, jobs):
-        self.sessions = [maxima.MaximaSession(lend=True) for _ in range(jobs)] if "maxima" in chosen else []
-        self._previous = None
+    def __init__(self, chosen: tuple[str, ...] | None, jobs: int):
+        self.sessions = [maxima.MaximaSession(lend=True) for _ in range(jobs)] if "maxima" in (chosen or ()) else []
+        self._previous: tuple[maxima.MaximaSession | None] | None = None  # the session before the first lend
         for s in self.sessions:
             try:
                 s.start()
             except maxima.MaximaError:
                 pass  # the workers will try again on their own
 
-    def lend(self, slot):
+    def lend(self, slot: int) -> None:
         """Call just before forking the worker of `slot`."""
         if self.sessions:
             previous = maxima.use_session(self.sessions[slot])
             if self._previous is None:
                 self._previous = (previous,)
 
-    def returned(self, slot, clean):
+    def returned(self, slot: int, clean: bool) -> None:
         """Call when the worker of `slot` has ended; clean: it ended by itself."""
         if self.sessions:
             if clean:
@@ -117,7 +122,7 @@ class WorkerSlots:
             else:
                 self.sessions[slot].restart_quietly()
 
-    def close(self):
+    def close(self) -> None:
         for s in self.sessions:
             s.close()
         if self._previous is not None:

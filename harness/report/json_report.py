@@ -12,7 +12,7 @@ import mpmath
 import sympy
 
 from harness import __version__, backends
-from harness.verdicts import Verdict
+from harness.language.verdicts import Verdict
 
 
 def summary(results):

@@ -3,19 +3,16 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 
-class Verdict(str, Enum):
+class Verdict(StrEnum):
     PROVED = "proved"              # a symbolic backend reduced the difference to 0; no counterexample
     NUMERIC = "numeric"            # no symbolic proof, but every valid sample agrees
     REFUTED = "refuted"            # a confirmed counterexample
     CONFLICT = "conflict"          # symbolic 0 but a confirmed counterexample: a CAS or domain problem
     INCONCLUSIVE = "inconclusive"  # too few valid samples, or out of time
     ERROR = "error"                # the spec or its evaluation failed
-
-    def __str__(self):
-        return self.value
 
 
 HOLDS = (Verdict.PROVED, Verdict.NUMERIC)
@@ -37,7 +34,7 @@ class Part:
     valid_samples: int = 0
     proved_by: list | None = None  # an equality: the backends that reduced it to 0 (None: not an equality)
 
-    def as_dict(self):
+    def as_dict(self) -> dict:
         return {"label": self.label, "verdict": str(self.verdict), "detail": self.detail,
                 "counterexample": self.counterexample, "symbolic": self.symbolic,
                 "valid_samples": self.valid_samples, "proved_by": self.proved_by}
@@ -52,7 +49,7 @@ class Outcome:
     failing_part: int | None = None  # index into parts of the part that decided a failure
 
     @classmethod
-    def of_parts(cls, parts, what="part"):
+    def of_parts(cls, parts: list[Part], what: str = "part") -> Outcome:
         """A claim holds when every part holds; otherwise its verdict is that of its first failing part."""
         for index, part in enumerate(parts):
             if part.verdict not in HOLDS:
@@ -63,15 +60,15 @@ class Outcome:
         details = "; ".join(f"{p.label}: {p.detail}" for p in parts) if len(parts) > 1 else (parts[0].detail if parts else "")
         return cls(verdict, details, None, parts)
 
-    def proved_alone(self, backends):
+    def proved_alone(self, backends: tuple[str, ...] | None) -> dict[str, bool] | None:
         """Per backend: would it alone have proved this claim (each equality reduced to 0 by it, and
         the claim proved)? None when the claim has no equality for a backend to prove."""
         equalities = [p for p in self.parts if p.proved_by is not None]
         if not equalities:
             return None
         proved = self.verdict == Verdict.PROVED
-        return {b: proved and all(b in p.proved_by for p in equalities) for b in backends}
+        return {b: proved and all(b in (p.proved_by or ()) for p in equalities) for b in backends or ()}
 
     @classmethod
-    def error(cls, detail):
+    def error(cls, detail: str) -> Outcome:
         return cls(Verdict.ERROR, detail)

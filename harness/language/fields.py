@@ -12,12 +12,13 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from harness.errors import SpecError
+from harness.language.errors import SpecError
+from harness.language.symbols import NAME_SCHEMA
 
 _EXPR = {"type": ["string", "number"]}
 _EXPR_TREE = {"anyOf": [_EXPR, {"type": "array", "minItems": 1,
                                 "items": {"anyOf": [_EXPR, {"type": "array", "minItems": 1, "items": _EXPR}]}}]}
-_NAME = {"type": "string", "pattern": "^[A-Za-z][A-Za-z0-9_]*$"}
+_NAME = NAME_SCHEMA
 
 
 @dataclass(frozen=True)
@@ -59,7 +60,6 @@ class ExprArray(Field):
 class ExprList(Field):
     """A list of expressions, such as the steps of a derivation."""
 
-    min_items = 1
     schema_fragment = {"type": "array", "items": _EXPR_TREE, "minItems": 1}
 
     def parse(self, value, parser):

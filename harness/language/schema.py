@@ -13,12 +13,12 @@ from pathlib import Path
 
 import jsonschema
 
-from checks import all_kinds
-from harness.errors import SpecError
-from harness.symbols import FLAGS
+from harness.language.errors import SpecError
+from harness.language.kinds import all_kinds
+from harness.language.symbols import FLAGS, NAME_SCHEMA
 
 SHIPPED = Path(__file__).with_name("claim.schema.json")
-NAME = {"type": "string", "pattern": "^[A-Za-z][A-Za-z0-9_]*$"}
+NAME = NAME_SCHEMA
 NAMES = {"type": "array", "items": NAME, "uniqueItems": True}
 EXPR = {"type": ["string", "number"]}
 

@@ -13,8 +13,8 @@ import re
 
 import sympy as sp
 
-from harness import vocabulary
-from harness.errors import SpecError
+from harness.language import vocabulary
+from harness.language.errors import SpecError
 
 MAX_LENGTH = 20_000
 MAX_EXPONENT = 1000

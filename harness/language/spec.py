@@ -8,10 +8,10 @@ from pathlib import Path
 import sympy as sp
 import yaml
 
-from harness.errors import SpecError
-from harness.parser import ExpressionParser
-from harness.schema import validate_claim, validate_problem
-from harness.symbols import Declaration, SymbolTable
+from harness.language.errors import SpecError
+from harness.language.parser import ExpressionParser
+from harness.language.schema import validate_claim, validate_problem
+from harness.language.symbols import Declaration, SymbolTable
 
 
 @dataclass

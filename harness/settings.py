@@ -1,0 +1,38 @@
+"""The settings of a run, and their defaults: the one place the CLI, the pytest plugin and the
+engine take them from."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+BACKEND_TITLES = {"sympy": "SymPy", "maxima": "Maxima"}  # harness.backends implements each, in this order
+BACKEND_NAMES = tuple(BACKEND_TITLES)
+BACKEND_CHOICES = (*BACKEND_NAMES, "both")             # `both`: every installed backend
+
+
+def backend_title(name: str) -> str:
+    """A backend as reports name it."""
+    return BACKEND_TITLES.get(name, name)
+
+
+@dataclass(frozen=True)
+class Settings:
+    samples: int = 100      # valid sample points per claim
+    seed: int = 0           # the same seed gives the same verdicts and counterexamples
+    timeout: float = 60.0   # seconds per claim; a claim that runs over is inconclusive
+    backends: tuple[str, ...] | None = None  # None: every installed backend (harness.backends.resolve)
+
+    @property
+    def symbolic_budget(self) -> float:
+        """Seconds of symbolic work per claim and backend, whatever other backends run, so that a
+        backend proves the same claims alone as beside another. The rest of the timeout is sampling's."""
+        return self.timeout * 0.35
+
+    @property
+    def per_strategy(self) -> float:
+        return max(1.0, self.timeout * 0.2)
+
+
+DEFAULTS = Settings()
+DEFAULT_JOBS = 1
+DEFAULT_BACKEND = "both"
