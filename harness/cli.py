@@ -5,7 +5,10 @@ from __future__ import annotations
 import fnmatch
 import json
 import sys
+import tempfile
 import time
+import traceback
+from pathlib import Path
 
 import click
 from rich.console import Console
@@ -17,10 +20,15 @@ from checks import all_kinds
 from harness import backends, reports, schema
 from harness.engine import Settings
 from harness.errors import SpecError
+from harness.reports import printable
 from harness.runner import run_claims
 from harness.spec import load_library
 
-SPEC_ERROR = 2
+# The exit codes (the README's command section): 0 every claim meets its expectation, 1 some claim does not,
+SPEC_ERROR = 2       # an invalid spec or bad usage,
+INTERNAL_ERROR = 3   # a bug in claimcheck,
+NOTHING_SELECTED = 5  # no claim to check (as pytest's "no tests collected"),
+INTERRUPTED = 130    # stopped by Ctrl-C (128 + SIGINT).
 err = Console(stderr=True, highlight=False)
 out = Console(highlight=False)
 
@@ -32,7 +40,7 @@ def _load(paths):
     except SpecError as exc:
         errors, problems = [exc], []
     for e in errors:
-        err.print(Text("spec error ", style="red") + Text(str(e)), soft_wrap=True)
+        err.print(Text("spec error ", style="red") + Text(printable(e, keep="")), soft_wrap=True)
     if errors:
         err.print(f"{len(errors)} invalid spec(s)")
         sys.exit(SPEC_ERROR)
@@ -49,7 +57,40 @@ def _select(problems, pattern, kind):
     return claims
 
 
-@click.group()
+class _Main(click.Group):
+    """Exit 3 on an internal error, never 1 (which says that a claim did not meet its expectation)."""
+
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except (click.exceptions.Exit, click.ClickException, click.Abort):
+            raise
+        except KeyboardInterrupt:
+            err.print("interrupted")
+            sys.exit(INTERRUPTED)
+        except Exception as exc:
+            err.print(Text(printable(traceback.format_exc()), style="dim"), soft_wrap=True)
+            err.print(Text(printable(f"internal error (a bug in claimcheck): {type(exc).__name__}: {exc}"), style="red"),
+                      soft_wrap=True)
+            sys.exit(INTERNAL_ERROR)
+
+
+def _writable(path, option, folder=False):
+    """Refuse, before the run, an output path that cannot be written: a usage error (exit 2)."""
+    path = Path(path)
+    target = path / "index.html" if folder else path
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        if target.is_dir():
+            raise IsADirectoryError(f"{target} is a folder")
+        with tempfile.NamedTemporaryFile(dir=target.parent, prefix=f".{target.name}.", suffix=".probe"):
+            pass  # the report is written as a temporary file in the same folder, then renamed into place
+    except OSError as exc:
+        raise click.BadParameter(printable(f"cannot write {str(target)!r}: {exc}", keep=""),
+                                 param_hint=option) from None
+
+
+@click.group(cls=_Main)
 @click.version_option(package_name="claimcheck")
 def main():
     """Check the claims of physics texts, written as YAML specs, with computer algebra and sampling."""
@@ -70,6 +111,9 @@ def main():
               help="The computer algebra: SymPy, Maxima, or both (both: every installed one).")
 def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pattern, kind, backend):
     """Check the claims under PATHS (default: problems/)."""
+    for path, option, folder in ((json_path, "--json", False), (junit_path, "--junit", False), (html_dir, "--html", True)):
+        if path:
+            _writable(path, option, folder)
     try:
         chosen = backends.choose(backend)
     except backends.BackendUnavailable as exc:
@@ -78,13 +122,16 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
     notice = backends.notice(chosen) if backend == "both" else None  # said once, with the summary
     problems = _load(paths)
     claims = _select(problems, pattern, kind)
+    if not claims:
+        _nothing_selected(problems, pattern, kind)
     settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=chosen)
     start = time.perf_counter()
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                   TextColumn("{task.fields[last]}", markup=False), console=err, transient=True) as progress:
         task = progress.add_task("checking", total=len(claims), last="")
         results = run_claims(claims, settings, jobs,
-                             on_done=lambda r: progress.update(task, advance=1, last=f"{r['id']}: {r['verdict']}"))
+                             on_done=lambda r: progress.update(task, advance=1,
+                                                               last=printable(f"{r['id']}: {r['verdict']}", keep="")))
     seconds = time.perf_counter() - start
     unchecked = sum(len(p.unchecked) for p in problems)
     report = reports.json_report(results, settings=settings, seconds=seconds, unchecked=unchecked, notice=notice)
@@ -94,9 +141,19 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
         reports.write_junit(junit_path, results, seconds)
     if html_dir:
         from harness.report_html import write_html
-        err.print(f"HTML report: {write_html(html_dir, report)}", soft_wrap=True)
+        err.print(Text(printable(f"HTML report: {write_html(html_dir, report)}", keep="")), soft_wrap=True)
     _print_summary(results, report["summary"], seconds, notice)
     sys.exit(0 if report["summary"]["mismatches"] == 0 else 1)
+
+
+def _nothing_selected(problems, pattern, kind):
+    """An empty selection is not a success: exit 5, as pytest does when it collects no test."""
+    what = [f"-k {pattern!r}" if pattern else None, f"--kind {kind}" if kind else None]
+    chosen = " and ".join(w for w in what if w)
+    found = f"{len(problems)} spec file(s)" if problems else "no spec file (*.yaml, *.yml)"
+    err.print(Text(printable(f"no claim to check: {found}" + (f", no claim matches {chosen}" if problems and chosen
+                                                                   else ""), keep=""), style="red"), soft_wrap=True)
+    sys.exit(NOTHING_SELECTED)
 
 
 def _print_summary(results, totals, seconds, notice=None):
@@ -106,8 +163,8 @@ def _print_summary(results, totals, seconds, notice=None):
         for column in ("claim", "expect", "verdict", "detail"):
             table.add_column(column, overflow="fold")
         for r in mismatches:
-            table.add_row(*map(Text, (r["id"], "holds" if r["expect"] else "refuted", r["verdict"],
-                                      reports.failure_text(r))))
+            table.add_row(*(Text(printable(cell)) for cell in (r["id"], "holds" if r["expect"] else "refuted",
+                                                               r["verdict"], reports.failure_text(r))))
         out.print(table)
     counts = Table(title=f"{totals['total']} claims in {seconds:.1f} s")
     for column in ("proved", "numeric", "refuted", "conflict", "inconclusive", "error", "ok", "mismatches"):
@@ -118,13 +175,13 @@ def _print_summary(results, totals, seconds, notice=None):
     out.print(f"errata confirmed: {totals['errata_confirmed']}")
     rates = totals.get("proof_rates")
     if rates and rates["claims"]:
-        shown = [f"{backends.title(name)} alone {n}" for name, n in rates["alone"].items()]
+        shown = [printable(f"{backends.title(name)} alone {n}", keep="") for name, n in rates["alone"].items()]
         if len(shown) > 1:
             shown.append(f"together {rates['together']}")
-        out.print(f"proved, of the {rates['claims']} claims expected to hold that have an equality to prove: "
-                  + ", ".join(shown), soft_wrap=True)
+        out.print(Text(f"proved, of the {rates['claims']} claims expected to hold that have an equality to prove: "
+                  + ", ".join(shown)), soft_wrap=True)
     if notice:
-        out.print(f"note: {notice}", soft_wrap=True)
+        out.print(Text(printable(f"note: {notice}", keep="")), soft_wrap=True)
 
 
 @main.command()
@@ -134,16 +191,11 @@ def _print_summary(results, totals, seconds, notice=None):
 def report(results, html_dir, github):
     """Render a saved JSON report (from `claimcheck run --json`)."""
     from harness.report_html import annotations, write_html
-    try:
-        data = json.loads(open(results, encoding="utf-8").read())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        err.print(Text(f"cannot read the report {results}: {exc}", style="red"), soft_wrap=True)
-        sys.exit(SPEC_ERROR)
-    if not isinstance(data, dict) or not isinstance(data.get("claims"), list):
-        err.print(Text(f"{results} is not a claimcheck JSON report (no 'claims' list)", style="red"), soft_wrap=True)
-        sys.exit(SPEC_ERROR)
+    data = _read_report(results)
     if html_dir:
-        err.print(f"HTML report: {write_html(html_dir, data)}", soft_wrap=True)
+        _writable(html_dir, "--html", folder=True)
+    if html_dir:
+        err.print(Text(printable(f"HTML report: {write_html(html_dir, data)}", keep="")), soft_wrap=True)
     if github:
         for line in annotations(data):
             click.echo(line)
@@ -153,12 +205,33 @@ def report(results, html_dir, github):
         _print_summary(data["claims"], summary, run.get("seconds") or 0.0, run.get("notice"))
 
 
+def _refuse_constant(name):
+    raise ValueError(f"{name} is not a JSON number")
+
+
+def _read_report(path):
+    """The saved report, or a clean error (exit 2) when it cannot be read or is not shaped like a report."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"), parse_constant=_refuse_constant)
+    except (OSError, UnicodeDecodeError, ValueError, RecursionError) as exc:  # ValueError: JSONDecodeError too
+        err.print(Text(printable(f"cannot read the report {path}: {exc}", keep=""), style="red"), soft_wrap=True)
+        sys.exit(SPEC_ERROR)
+    problem = reports.report_error(data)
+    if problem:
+        err.print(Text(printable(f"{path} is not a claimcheck JSON report ({problem})", keep=""), style="red"),
+                  soft_wrap=True)
+        sys.exit(SPEC_ERROR)
+    return data
+
+
 @main.command()
 @click.argument("paths", nargs=-1, type=click.Path())
 def lint(paths):
     """Validate the specs under PATHS without checking them."""
     problems = _load(paths)
     n = sum(len(p.claims) for p in problems)
+    if not n:
+        _nothing_selected(problems, None, None)
     out.print(f"{len(problems)} file(s), {n} claim(s): all valid")
 
 

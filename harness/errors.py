@@ -20,7 +20,7 @@ class SpecError(Exception):
         return self
 
     def __str__(self):
-        where = [str(self.file or "<spec>")]
+        where = [repr(str(self.file)) if self.file else "<spec>"]  # quoted: a newline in a name cannot start a line
         if self.claim:
             where.append(f"claim {self.claim!r}")
         if self.field:

@@ -3,11 +3,16 @@
 from __future__ import annotations
 
 import json
+import os
 import platform
+import re
+import tempfile
 import xml.etree.ElementTree as ET
 from collections import Counter
+from pathlib import Path
 
 import hypothesis
+import jsonschema
 import mpmath
 import sympy
 
@@ -53,34 +58,65 @@ def json_report(results, *, settings, seconds, unchecked=0, notice=None):
     }
 
 
+# Characters that are unsafe in a terminal or not allowed in XML 1.0: C0 controls, DEL, C1 controls (0x9b is
+# a CSI on many terminals), lone surrogates, and the noncharacters U+FFFE and U+FFFF.
+_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\ud800-\udfff\ufffe\uffff]")
+
+
+def printable(text, keep="\t\n"):
+    """The text with each unsafe character not in keep written as its Python escape (ESC as \\x1b)."""
+    def escape(match):
+        char = match.group()
+        return char if char in keep else char.encode("unicode_escape").decode("ascii")
+    return _UNPRINTABLE.sub(escape, str(text))
+
+
+def write_atomic(path, data: bytes):
+    """Write the whole file or nothing: a temporary file in the same folder, renamed into place."""
+    path = Path(path)
+    descriptor, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(descriptor, "wb") as out:
+            out.write(data)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o666 & ~umask)  # mkstemp makes it private; a report is as readable as any file
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+
+
 def write_json(path, report):
-    with open(path, "w", encoding="utf-8") as out:
-        json.dump(report, out, indent=1, ensure_ascii=False)
-        out.write("\n")
+    # Lone surrogates: backslashreplace writes them as the JSON escape \udXXX, which reads back as the same text.
+    text = json.dumps(report, indent=1, ensure_ascii=False) + "\n"
+    write_atomic(path, text.encode("utf-8", "backslashreplace"))
 
 
 def write_junit(path, results, seconds):
     """One testsuite per problem file, one testcase per claim; a mismatch is a failure."""
+    clean = printable  # XML 1.0 allows no control character but tab, newline and carriage return
     root = ET.Element("testsuites", name="claimcheck", tests=str(len(results)),
                       failures=str(sum(not r["ok"] for r in results)), time=f"{seconds:.3f}")
     by_file = {}
     for r in results:
         by_file.setdefault(r["file"], []).append(r)
     for file, group in by_file.items():
-        suite = ET.SubElement(root, "testsuite", name=file, tests=str(len(group)),
+        suite = ET.SubElement(root, "testsuite", name=clean(file), tests=str(len(group)),
                               failures=str(sum(not r["ok"] for r in group)),
                               time=f"{sum(r['seconds'] for r in group):.3f}")
         for r in group:
             stem, claim_id = r["id"].split("/", 1)
-            case = ET.SubElement(suite, "testcase", classname=stem, name=claim_id, file=file, time=f"{r['seconds']:.3f}")
+            case = ET.SubElement(suite, "testcase", classname=clean(stem), name=clean(claim_id), file=clean(file),
+                                 time=f"{r['seconds']:.3f}")
             expected = "holds" if r["expect"] else "is refuted"
             if not r["ok"]:
-                failure = ET.SubElement(case, "failure", type=r["verdict"],
-                                        message=f"expected the claim {expected}; verdict {r['verdict']}")
-                failure.text = failure_text(r)
+                failure = ET.SubElement(case, "failure", type=clean(r["verdict"]),
+                                        message=clean(f"expected the claim {expected}; verdict {r['verdict']}"))
+                failure.text = clean(failure_text(r))
             props = ET.SubElement(case, "properties")
-            ET.SubElement(props, "property", name="verdict", value=r["verdict"])
-    ET.ElementTree(root).write(path, encoding="utf-8", xml_declaration=True)
+            ET.SubElement(props, "property", name="verdict", value=clean(r["verdict"]))
+    write_atomic(path, ET.tostring(root, encoding="utf-8", xml_declaration=True))
 
 
 def failure_text(r):
@@ -95,3 +131,57 @@ def failure_text(r):
     if r.get("erratum"):
         lines.append(f"erratum: {r['erratum']}")
     return "\n".join(lines)
+
+
+# The shape of a saved JSON report, as far as `claimcheck report` and the HTML page rely on it: a saved report is
+# data from anywhere, checked once before it is rendered.
+_TEXT, _OPTIONAL_TEXT = {"type": "string"}, {"type": ["string", "null"]}
+_SCALAR = {"type": ["string", "number", "boolean", "null"]}
+_COUNT = {"type": "integer", "minimum": 0, "maximum": 10 ** 15}
+_SECONDS = {"type": ["number", "null"], "minimum": 0, "maximum": 1e15}  # finite: the page formats it
+_EXAMPLE = {"type": ["object", "null"], "properties": {
+    "point": {"type": ["object", "null"], "additionalProperties": _SCALAR}, "lhs": _SCALAR, "rhs": _SCALAR,
+    "component": _SCALAR, "functions": {"type": ["array", "null"], "items": _SCALAR}}}
+_PART = {"type": "object", "properties": {
+    "label": _TEXT, "verdict": _TEXT, "detail": _TEXT, "counterexample": _EXAMPLE,
+    "valid_samples": {"type": ["integer", "null"], "minimum": 0, "maximum": 10 ** 15},
+    "symbolic": {"type": ["array", "null"], "items": {"type": "object", "properties": {
+        "backend": _TEXT, "strategy": _OPTIONAL_TEXT, "result": _OPTIONAL_TEXT, "seconds": _SECONDS}}}}}
+_MATH = {"type": "object", "properties": {
+    "label": _TEXT, "field": _TEXT, "index": {"type": ["integer", "null"], "minimum": 0, "maximum": 10 ** 15},
+    "key": _OPTIONAL_TEXT, "mathml": _OPTIONAL_TEXT, "text": _OPTIONAL_TEXT, "error": _OPTIONAL_TEXT}}
+_SOURCE = {"type": "object", "required": ["document", "chapter", "problem", "page"],
+           "properties": {key: _SCALAR for key in ("document", "chapter", "problem", "page")}}
+_CLAIM = {"type": "object", "required": ["id", "file", "kind", "expect", "verdict", "ok", "source", "text", "detail"],
+          "properties": {
+              "id": {"type": "string", "pattern": "^[^/]+/"}, "file": _TEXT, "kind": _TEXT, "expect": {"type": "boolean"},
+              "verdict": {"enum": [str(v) for v in Verdict]}, "ok": {"type": "boolean"}, "source": _SOURCE,
+              "title": _OPTIONAL_TEXT, "text": _TEXT, "note": _OPTIONAL_TEXT, "erratum": _OPTIONAL_TEXT,
+              "corrects": _OPTIONAL_TEXT, "steps": {"type": ["array", "null"], "items": _PART},
+              "failing_step": {"type": ["integer", "null"], "minimum": 0, "maximum": 10 ** 15},
+              "proved_alone": {"type": ["object", "null"], "additionalProperties": {"type": "boolean"}},
+              "counterexample": _EXAMPLE, "detail": _TEXT, "seconds": _SECONDS,
+              "math": {"type": ["array", "null"], "items": _MATH}}}
+_RUN = {"type": "object", "required": ["seed", "samples", "timeout", "seconds"], "properties": {
+    "seed": _SCALAR, "samples": _SCALAR, "timeout": _SCALAR, "seconds": _SECONDS, "notice": _OPTIONAL_TEXT,
+    "backends": {"type": "array", "items": _TEXT}, "unchecked_statements": _SCALAR,
+    "versions": {"type": ["object", "null"], "additionalProperties": _SCALAR}}}
+_TOTALS = ["total", "ok", "mismatches", *(str(v) for v in Verdict), "errata_confirmed"]
+_SUMMARY = {"type": "object", "required": _TOTALS, "properties": {
+    **{key: _COUNT for key in _TOTALS},
+    "proof_rates": {"type": ["object", "null"], "required": ["claims", "alone", "together"], "properties": {
+        "claims": _COUNT, "alone": {"type": "object", "additionalProperties": _COUNT}, "together": _COUNT}}}}
+REPORT_SCHEMA = {"$schema": "https://json-schema.org/draft/2020-12/schema", "type": "object",
+                 "required": ["run", "claims"],
+                 "properties": {"version": _SCALAR, "run": _RUN, "claims": {"type": "array", "items": _CLAIM},
+                                "summary": _SUMMARY}}
+
+
+def report_error(data):
+    """Why the data is not a JSON report that can be rendered (the first problem, and where), or None."""
+    error = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(REPORT_SCHEMA).iter_errors(data))
+    if error is None:
+        return None
+    where = "".join(f"[{part}]" if isinstance(part, int) else f".{part}" for part in error.absolute_path)
+    message = error.message if len(error.message) <= 200 else error.message[:200] + "…"
+    return f"{where.lstrip('.') or 'the report'}: {message}"

@@ -5,9 +5,14 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+from harness.reports import printable
+
+MAX_SPEC_BYTES = 50 * 1024 * 1024  # a saved report may name any file: look for the claim's line in a spec-sized one
+
 
 def _escape_data(text):
-    return str(text).replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+    # A workflow command is one line: newlines are %0A; other control characters (ESC) are shown as escapes.
+    return printable(str(text).replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A"), keep="\t")
 
 
 def _escape_property(text):
@@ -17,8 +22,11 @@ def _escape_property(text):
 def claim_line(path, claim_id):
     """The line of `- id: <claim id>` in a problem file, or None when the file or the line is not found."""
     try:
-        lines = Path(path).read_text(encoding="utf-8").splitlines()
-    except (OSError, UnicodeDecodeError):
+        path = Path(path)
+        if not path.is_file() or path.stat().st_size > MAX_SPEC_BYTES:  # never /dev/zero, a FIFO, a huge file
+            return None
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError, ValueError):
         return None
     pattern = re.compile(r"^\s*(-\s*)?id:\s*['\"]?" + re.escape(claim_id) + r"['\"]?\s*(#.*)?$")
     for number, line in enumerate(lines, 1):

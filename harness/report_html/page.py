@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import base64
+import hashlib
 import re
 import xml.etree.ElementTree as ET
 from collections import Counter
@@ -11,7 +13,7 @@ import jinja2
 from markupsafe import Markup, escape
 
 from harness.backends import title
-from harness.reports import proof_rates
+from harness.reports import proof_rates, write_atomic
 from harness.verdicts import Verdict
 
 VERDICTS = [str(v) for v in Verdict]
@@ -30,26 +32,43 @@ MATHML_ATTRIBUTES = {"xmlns", "display", "mathvariant", "accent", "accentunder",
                      "rowalign", "notation", "scriptlevel", "displaystyle", "largeop", "movablelimits",
                      "symmetric", "width", "height", "depth", "bevelled", "encoding"}
 _NS = re.compile(r"^\{[^}]*\}")
+MATHML_NAMESPACE = "http://www.w3.org/1998/Math/MathML"
 
 
 def safe_mathml(markup):
-    """The MathML as markup when it is a well-formed <math> of presentation elements only, else None.
+    """The MathML rebuilt from its parsed tree when it is a well-formed <math> of presentation elements only,
+    else None.
 
-    A saved JSON report is data: rendering it must not let it inject script or styles into the page.
+    A saved JSON report is data: rendering it must not let it inject script or styles into the page. What the
+    XML parser drops or reads differently from a browser (processing instructions, comments, CDATA) must not
+    reach the page, so the markup is never passed on as given: only the whitelisted elements and attributes
+    of the tree are written out, every text escaped.
     """
     if not isinstance(markup, str) or not markup.startswith("<math"):
         return None
     try:
         root = ET.fromstring(markup)
-    except ET.ParseError:
+    except (ET.ParseError, ValueError):
         return None
     for element in root.iter():
-        if _NS.sub("", element.tag) not in MATHML_TAGS:
+        if element.tag not in MATHML_TAGS and element.tag.removeprefix(f"{{{MATHML_NAMESPACE}}}") not in MATHML_TAGS:
             return None
         if any(_NS.sub("", name) not in MATHML_ATTRIBUTES or "javascript" in value.lower()
                for name, value in element.attrib.items()):
             return None
-    return Markup(markup)
+    return Markup(_mathml_markup(root, top=True))
+
+
+def _mathml_markup(element, top=False):
+    """An element of a checked MathML tree as markup: its local name, its attributes and its text escaped."""
+    tag = _NS.sub("", element.tag)
+    attributes = {_NS.sub("", name): value for name, value in element.attrib.items() if _NS.sub("", name) != "xmlns"}
+    if top:
+        attributes = {"xmlns": MATHML_NAMESPACE, **attributes}
+    opening = "".join(f' {name}="{escape(value)}"' for name, value in attributes.items())
+    inner = "".join([str(escape(element.text or ""))]
+                    + [_mathml_markup(child) + str(escape(child.tail or "")) for child in element])
+    return f"<{tag}{opening}>{inner}</{tag}>"
 
 
 def _environment():
@@ -79,7 +98,7 @@ def _counts(claims):
 
 def _chapter_key(source):
     chapter = source.get("chapter")
-    return (str(source.get("document", "")), (0, int(chapter)) if isinstance(chapter, int) or str(chapter).isdigit()
+    return (str(source.get("document", "")), (0, int(chapter)) if isinstance(chapter, int) or str(chapter).isdecimal()
             else (1, str(chapter)))
 
 
@@ -214,7 +233,7 @@ def _rates(claims, summary):
 
 def _natural(text):
     """'1.9' before '1.10': digit runs compare as numbers."""
-    return [(0, int(part)) if part.isdigit() else (1, part) for part in re.split(r"(\d+)", text)]
+    return [(0, int(part)) if part.isdecimal() else (1, part) for part in re.split(r"(\d+)", text)]  # '²' is no int
 
 
 def context(report):
@@ -267,9 +286,19 @@ def context(report):
     }
 
 
+# The page's Content-Security-Policy allows one script: the page's own, by its hash (no 'unsafe-inline', so that
+# nothing injected, an inline event handler above all, can run). The hash is computed from the rendered page.
+_SCRIPT_SOURCE = "'sha256-of-the-page-script'"
+
+
 def render_html(report) -> str:
     """The page as a string."""
-    return _environment().get_template("report.html.j2").render(**context(report))
+    page = _environment().get_template("report.html.j2").render(**context(report),
+                                                                script_source=Markup(_SCRIPT_SOURCE))
+    start = page.rindex("<script>") + len("<script>")  # the last one: after it comes no data of the report
+    script = page[start:page.index("</script>", start)]
+    digest = base64.b64encode(hashlib.sha256(script.encode("utf-8", "surrogatepass")).digest()).decode("ascii")
+    return page.replace(_SCRIPT_SOURCE, f"'sha256-{digest}'", 1)  # the first one: the policy, before any data
 
 
 def write_html(directory, report) -> Path:
@@ -277,7 +306,7 @@ def write_html(directory, report) -> Path:
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / "index.html"
-    path.write_text(render_html(report), encoding="utf-8")
+    write_atomic(path, render_html(report).encode("utf-8", "backslashreplace"))  # a lone surrogate as \udXXX
     return path
 
 
