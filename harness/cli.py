@@ -24,11 +24,11 @@ from harness.reports import printable
 from harness.runner import run_claims
 from harness.spec import load_library
 
-# The exit codes (the README's command section): 0 every claim meets its expectation, 1 some claim does not,
-SPEC_ERROR = 2       # an invalid spec or bad usage,
-INTERNAL_ERROR = 3   # a bug in claimcheck,
-NOTHING_SELECTED = 5  # no claim to check (as pytest's "no tests collected"),
-INTERRUPTED = 130    # stopped by Ctrl-C (128 + SIGINT).
+# The exit codes (the README's command section): 0 every claim meets its expectation, 1 some claim does not.
+SPEC_ERROR = 2  # an invalid spec or bad usage (an output path that cannot be written, an unreadable saved report)
+INTERNAL_ERROR = 3  # a bug in claimcheck: never 1
+NOTHING_SELECTED = 5  # no claim to check (pytest's "no tests collected")
+INTERRUPTED = 130  # Ctrl-C: 128 + SIGINT
 err = Console(stderr=True, highlight=False)
 out = Console(highlight=False)
 
@@ -70,8 +70,8 @@ class _Main(click.Group):
             sys.exit(INTERRUPTED)
         except Exception as exc:
             err.print(Text(printable(traceback.format_exc()), style="dim"), soft_wrap=True)
-            err.print(Text(printable(f"internal error (a bug in claimcheck): {type(exc).__name__}: {exc}"), style="red"),
-                      soft_wrap=True)
+            message = f"internal error (a bug in claimcheck): {type(exc).__name__}: {exc}"
+            err.print(Text(printable(message), style="red"), soft_wrap=True)
             sys.exit(INTERNAL_ERROR)
 
 
@@ -111,9 +111,9 @@ def main():
               help="The computer algebra: SymPy, Maxima, or both (both: every installed one).")
 def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pattern, kind, backend):
     """Check the claims under PATHS (default: problems/)."""
-    for path, option, folder in ((json_path, "--json", False), (junit_path, "--junit", False), (html_dir, "--html", True)):
+    for path, option in ((json_path, "--json"), (junit_path, "--junit"), (html_dir, "--html")):
         if path:
-            _writable(path, option, folder)
+            _writable(path, option, folder=option == "--html")
     try:
         chosen = backends.choose(backend)
     except backends.BackendUnavailable as exc:
@@ -148,11 +148,14 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
 
 def _nothing_selected(problems, pattern, kind):
     """An empty selection is not a success: exit 5, as pytest does when it collects no test."""
-    what = [f"-k {pattern!r}" if pattern else None, f"--kind {kind}" if kind else None]
-    chosen = " and ".join(w for w in what if w)
-    found = f"{len(problems)} spec file(s)" if problems else "no spec file (*.yaml, *.yml)"
-    err.print(Text(printable(f"no claim to check: {found}" + (f", no claim matches {chosen}" if problems and chosen
-                                                                   else ""), keep=""), style="red"), soft_wrap=True)
+    chosen = " and ".join(w for w in (pattern and f"-k {pattern!r}", kind and f"--kind {kind}") if w)
+    if not problems:
+        message = "no claim to check: no spec file (*.yaml, *.yml) under the given paths"
+    elif chosen:
+        message = f"no claim to check: of the {len(problems)} spec file(s), no claim matches {chosen}"
+    else:
+        message = f"no claim to check in the {len(problems)} spec file(s)"
+    err.print(Text(printable(message, keep=""), style="red"), soft_wrap=True)
     sys.exit(NOTHING_SELECTED)
 
 
@@ -194,7 +197,6 @@ def report(results, html_dir, github):
     data = _read_report(results)
     if html_dir:
         _writable(html_dir, "--html", folder=True)
-    if html_dir:
         err.print(Text(printable(f"HTML report: {write_html(html_dir, data)}", keep="")), soft_wrap=True)
     if github:
         for line in annotations(data):

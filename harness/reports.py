@@ -154,8 +154,9 @@ _SOURCE = {"type": "object", "required": ["document", "chapter", "problem", "pag
            "properties": {key: _SCALAR for key in ("document", "chapter", "problem", "page")}}
 _CLAIM = {"type": "object", "required": ["id", "file", "kind", "expect", "verdict", "ok", "source", "text", "detail"],
           "properties": {
-              "id": {"type": "string", "pattern": "^[^/]+/"}, "file": _TEXT, "kind": _TEXT, "expect": {"type": "boolean"},
-              "verdict": {"enum": [str(v) for v in Verdict]}, "ok": {"type": "boolean"}, "source": _SOURCE,
+              "id": {"type": "string", "pattern": "^[^/]+/"}, "file": _TEXT, "kind": _TEXT,
+              "expect": {"type": "boolean"}, "verdict": {"enum": [str(v) for v in Verdict]}, "ok": {"type": "boolean"},
+              "source": _SOURCE,
               "title": _OPTIONAL_TEXT, "text": _TEXT, "note": _OPTIONAL_TEXT, "erratum": _OPTIONAL_TEXT,
               "corrects": _OPTIONAL_TEXT, "steps": {"type": ["array", "null"], "items": _PART},
               "failing_step": {"type": ["integer", "null"], "minimum": 0, "maximum": 10 ** 15},

@@ -24,6 +24,7 @@ from harness.report_html.page import safe_mathml
 ROOT = Path(__file__).parent.parent
 HOSTILE = Path(__file__).parent / "hostile" / "reports"
 SPEC = HOSTILE / "hostile-text.yaml"
+MISSPELT_KIND = "source: {document: d, chapter: 1, problem: p, page: 1}\nclaims: [{id: a, kind: identiy, text: t}]\n"
 CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\ud800-\udfff]")  # what must reach no terminal and no XML
 
 
@@ -65,8 +66,9 @@ def test_a_report_that_fails_half_way_leaves_the_old_one(tmp_path):
 
 # -- item 16 -------------------------------------------------------------------------------------------------------
 
-HOSTILE_RESULT = {"id": "st\x1bem/claim", "file": "f\x00.yaml", "kind": "identity", "expect": True, "verdict": "refuted",
-                  "ok": False, "text": "\x1b[31mred\x0c \x07 \x9b \ud800 \ufffe", "detail": "\x01", "seconds": 0.1,
+HOSTILE_RESULT = {"id": "st\x1bem/claim", "file": "f\x00.yaml", "kind": "identity", "expect": True,
+                  "verdict": "refuted", "ok": False, "text": "\x1b[31mred\x0c \x07 \x9b \ud800 \ufffe", "detail": "\x01",
+                  "seconds": 0.1,
                   "counterexample": {"point": {"a\x1b": "1"}, "lhs": "\x08", "rhs": "2"}, "erratum": None}
 
 
@@ -91,7 +93,7 @@ def test_no_escape_sequence_of_a_spec_reaches_the_terminal(tmp_path):
     shown = claimcheck("report", tmp_path / "r.json")
     assert shown.exit_code == 0 and "\\x1b[31mRED" in shown.output and not CONTROL.search(shown.output)
     bad = tmp_path / "esc\x1b[2J\x9b.yaml"
-    bad.write_text("source: {document: d, chapter: 1, problem: p, page: 1}\nclaims: [{id: a, kind: identiy, text: t}]\n")
+    bad.write_text(MISSPELT_KIND)
     linted = claimcheck("lint", bad)
     assert linted.exit_code == 2 and "unknown kind" in linted.output
     assert "esc\\x1b[2J\\x9b.yaml" in linted.output and not CONTROL.search(linted.output)
@@ -269,7 +271,7 @@ def test_a_file_name_with_a_newline_injects_no_line_into_a_spec_error(tmp_path):
     its own (a workflow command in CI)."""
     assert "\n" not in str(SpecError("unknown kind", file=INJECTED_NAME, claim="a", field="kind"))
     path = tmp_path / INJECTED_NAME
-    path.write_text("source: {document: d, chapter: 1, problem: p, page: 1}\nclaims: [{id: a, kind: identiy, text: t}]\n")
+    path.write_text(MISSPELT_KIND)
     for command in ("lint", "run"):
         result = claimcheck(command, path)
         assert result.exit_code == 2 and "unknown kind" in result.output, result.output
