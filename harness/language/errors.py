@@ -1,4 +1,7 @@
-"""The one error a spec can cause: it names the file, the claim and the field."""
+"""The one error a spec can cause: it names the file, the claim and the field; and the escaping of
+user text in every message."""
+
+import re
 
 
 class SpecError(Exception):
@@ -20,10 +23,21 @@ class SpecError(Exception):
         return self
 
     def __str__(self):
-        where = [str(self.file or "<spec>")]
+        where = [repr(str(self.file)) if self.file else "<spec>"]  # quoted: a newline in a name cannot start a line
         if self.claim:
             where.append(f"claim {self.claim!r}")
         if self.field:
             where.append(f"field {self.field!r}")
         text = f"{': '.join(where)}: {self.problem}"
         return f"{text} (hint: {self.hint})" if self.hint else text
+
+
+_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\ud800-\udfff\ufffe\uffff]")
+
+
+def printable(text, keep="\t\n"):
+    """The text with each unsafe character not in keep written as its Python escape (ESC as \\x1b)."""
+    def escape(match):
+        char = match.group()
+        return char if char in keep else char.encode("unicode_escape").decode("ascii")
+    return _UNPRINTABLE.sub(escape, str(text))
