@@ -132,3 +132,17 @@ def test_mypy_passes_on_the_typed_modules():
     """The public functions of the engine, verdicts, backends and runner are typed (pyproject's [tool.mypy])."""
     out = subprocess.run([sys.executable, "-m", "mypy", *TYPED], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stdout + out.stderr
+
+
+def test_the_readme_layout_names_every_module_of_the_harness():
+    """The README's layout table describes the tree as it is: every module and package of harness/."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    layout = readme[readme.index("## Layout"):readme.index("### Adding a claim kind")]
+    missing = []
+    for path in sorted(ROOT.glob("harness/**/*")):
+        if path.name in ("__init__.py", "__pycache__") or "__pycache__" in path.parts or path.suffix == ".j2":
+            continue
+        name = path.name + ("/" if path.is_dir() else "")
+        if f"`{name}`" not in layout and f"`{name}" not in layout:
+            missing.append(str(path.relative_to(ROOT)))
+    assert missing == []
