@@ -113,7 +113,8 @@ def test_annotations_carry_no_control_character():
 def no_run(monkeypatch):
     """run_claims replaced: the calls are recorded, no claim is checked."""
     calls = []
-    monkeypatch.setattr(cli, "run_claims", lambda claims, *a, **k: calls.append(claims) or [])
+    import harness.runner
+    monkeypatch.setattr(harness.runner, "run_claims", lambda claims, *a, **k: calls.append(claims) or [])
     return calls
 
 
@@ -141,7 +142,8 @@ def test_an_internal_error_exits_3_not_1(monkeypatch):
     def broken(*args, **kwargs):
         raise RuntimeError("a bug in the runner")
 
-    monkeypatch.setattr(cli, "run_claims", broken)
+    import harness.runner
+    monkeypatch.setattr(harness.runner, "run_claims", broken)
     result = claimcheck("run", ROOT / "tests/runs/mismatch.yaml")
     assert result.exit_code == 3, result.output
     assert "internal error" in result.output and "a bug in the runner" in result.output
