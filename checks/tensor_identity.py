@@ -7,6 +7,7 @@ import sympy as sp
 
 from harness.language.errors import SpecError
 from harness.language.fields import Expr, Integer, Names
+from harness.language.verdicts import describe_counterexample
 from harness.language.kinds import Comparison, kind
 
 
@@ -83,7 +84,6 @@ def check(claim, engine):
         assignment = assignments[example.get("component", 0)]
         example["point"] = {**{str(k): str(v) for k, v in assignment.items()}, **example["point"]}
         example.pop("component", None)
-        shown = ", ".join(f"{k}={v}" for k, v in example["point"].items())
-        outcome.detail = f"fails at {shown}: lhs = {example['lhs']}, rhs = {example['rhs']}"
+        outcome.detail = f"fails at {describe_counterexample(example)}"
         outcome.parts[0].detail = outcome.detail
     return outcome

@@ -20,6 +20,7 @@ from harness.language import schema
 from harness.language.errors import SpecError, printable
 from harness.language.kinds import all_kinds
 from harness.language.spec import load_library
+from harness.language.verdicts import expectation
 from harness.settings import BACKEND_CHOICES, DEFAULT_BACKEND, DEFAULT_JOBS, DEFAULTS, Settings, backend_title
 
 # The engine, the backends and the reports are imported by the commands that use them, so that
@@ -171,7 +172,7 @@ def _print_summary(results, totals, seconds, notice=None):
         for column in ("claim", "expect", "verdict", "detail"):
             table.add_column(column, overflow="fold")
         for r in mismatches:
-            table.add_row(*(Text(printable(cell)) for cell in (r["id"], "holds" if r["expect"] else "refuted",
+            table.add_row(*(Text(printable(cell)) for cell in (r["id"], expectation(r["expect"]),
                                                                r["verdict"], failure_text(r))))
         out.print(table)
     counts = Table(title=f"{totals['total']} claims in {seconds:.1f} s")

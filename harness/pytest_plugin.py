@@ -163,7 +163,9 @@ def failure_report(result):
     """The text pytest shows for a claim that does not meet its expectation."""
     from harness.report.json_report import failure_text
 
-    expected = "holds" if result["expect"] else "is refuted (an erratum)"
+    from harness.language.verdicts import expectation
+
+    expected = expectation(result["expect"]) + ("" if result["expect"] else " (an erratum)")
     lines = [f"expected: the claim {expected}; verdict: {result['verdict']}", failure_text(result)]
     steps = result.get("steps") or []
     if len(steps) > 1:

@@ -22,6 +22,21 @@ def is_ok(expect: bool, verdict: Verdict) -> bool:
     return verdict in HOLDS if expect else verdict == Verdict.REFUTED
 
 
+def expectation(expect: bool) -> str:
+    """What a claim is expected to do, in the words of every report: 'holds' or 'is refuted'."""
+    return "holds" if expect else "is refuted"
+
+
+def describe_point(point: dict, empty: str = "(no free symbols)") -> str:
+    """A sample point as every report shows it: 'a = 1, b = 2'."""
+    return ", ".join(f"{name} = {value}" for name, value in point.items()) or empty
+
+
+def describe_counterexample(example: dict) -> str:
+    """'a = 1, b = 2; lhs = 3, rhs = 4': a counterexample's point and both sides."""
+    return f"{describe_point(example.get('point') or {})}; lhs = {example.get('lhs')}, rhs = {example.get('rhs')}"
+
+
 @dataclass
 class Part:
     """The verdict on one equality of a claim: a derivation step, one equation, one matrix."""

@@ -6,6 +6,7 @@ import re
 from pathlib import Path
 
 from harness.language.errors import printable
+from harness.language.verdicts import describe_counterexample, expectation
 
 MAX_SPEC_BYTES = 50 * 1024 * 1024  # a saved report may name any file: look for the claim's line in a spec-sized one
 
@@ -44,13 +45,11 @@ def annotations(report, root=None):
         file = claim.get("file", "")
         claim_id = claim["id"].split("/", 1)[-1]
         line = claim_line(Path(root or ".") / file, claim_id)
-        expected = "holds" if claim.get("expect", True) else "is refuted"
-        title = f"{claim['id']}: {claim.get('verdict')} (expected: {expected})"
+        title = f"{claim['id']}: {claim.get('verdict')} (expected: {expectation(claim.get('expect', True))})"
         message = claim.get("detail") or claim.get("verdict", "")
         example = claim.get("counterexample")
         if example and "counterexample" not in message:
-            point = ", ".join(f"{k} = {v}" for k, v in (example.get("point") or {}).items())
-            message += f"\ncounterexample: {point or '(no free symbols)'}; lhs = {example.get('lhs')}, rhs = {example.get('rhs')}"
+            message += f"\ncounterexample: {describe_counterexample(example)}"
         props = [f"file={_escape_property(file)}"] + ([f"line={line}"] if line else []) + [f"title={_escape_property(title)}"]
         out.append(f"::error {','.join(props)}::{_escape_data(message)}")
     return out

@@ -310,4 +310,4 @@ def write_html(directory, report) -> Path:
     return path
 
 
-__all__ = ["render_html", "write_html", "context", "safe_mathml", "escape"]
+__all__ = ["render_html", "write_html", "context", "safe_mathml"]

@@ -18,7 +18,7 @@ import sympy
 
 from harness import __version__, backends
 from harness.language.errors import printable
-from harness.language.verdicts import Verdict
+from harness.language.verdicts import Verdict, describe_counterexample, expectation
 
 
 def summary(results):
@@ -99,10 +99,9 @@ def write_junit(path, results, seconds):
             stem, claim_id = r["id"].split("/", 1)
             case = ET.SubElement(suite, "testcase", classname=clean(stem), name=clean(claim_id), file=clean(file),
                                  time=f"{r['seconds']:.3f}")
-            expected = "holds" if r["expect"] else "is refuted"
             if not r["ok"]:
                 failure = ET.SubElement(case, "failure", type=clean(r["verdict"]),
-                                        message=clean(f"expected the claim {expected}; verdict {r['verdict']}"))
+                                        message=clean(f"expected the claim {expectation(r['expect'])}; verdict {r['verdict']}"))
                 failure.text = clean(failure_text(r))
             props = ET.SubElement(case, "properties")
             ET.SubElement(props, "property", name="verdict", value=clean(r["verdict"]))
@@ -114,8 +113,7 @@ def failure_text(r):
     lines = [f"{r['id']} ({r['kind']}): {r['text']}", f"verdict: {r['verdict']}", f"detail: {r['detail']}"]
     if r.get("counterexample"):
         example = r["counterexample"]
-        point = ", ".join(f"{k} = {v}" for k, v in example.get("point", {}).items())
-        lines.append(f"counterexample: {point or '(no free symbols)'}; lhs = {example.get('lhs')}, rhs = {example.get('rhs')}")
+        lines.append(f"counterexample: {describe_counterexample(example)}")
         for f in example.get("functions", []):
             lines.append(f"  with {f}")
     if r.get("erratum"):
