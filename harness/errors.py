@@ -1,11 +1,22 @@
 """The one error a spec can cause: it names the file, the claim and the field."""
 
+MAX_PART = 300  # characters of each part of a message (a quoted expression, a field path, a hint)
+
+
+def cut(text, limit=MAX_PART):
+    """Text quoting a spec, cut in the middle to a bounded length (an expression may have 20,000
+    characters); the end stays, as it often says what is wrong."""
+    text = str(text)
+    if len(text) <= limit:
+        return text
+    return f"{text[:limit // 2]} ...({len(text) - limit} characters)... {text[-(limit // 2):]}"
+
 
 class SpecError(Exception):
     """An invalid spec. Reported to the user as one line, never as a traceback."""
 
     def __init__(self, problem, *, file=None, claim=None, field=None, hint=None):
-        self.problem = problem
+        self.problem = cut(problem, 2 * MAX_PART)
         self.file = file
         self.claim = claim
         self.field = field
@@ -20,10 +31,10 @@ class SpecError(Exception):
         return self
 
     def __str__(self):
-        where = [str(self.file or "<spec>")]
+        where = [cut(self.file or "<spec>")]
         if self.claim:
-            where.append(f"claim {self.claim!r}")
+            where.append(f"claim {cut(self.claim)!r}")
         if self.field:
-            where.append(f"field {self.field!r}")
-        text = f"{': '.join(where)}: {self.problem}"
-        return f"{text} (hint: {self.hint})" if self.hint else text
+            where.append(f"field {cut(self.field)!r}")
+        text = f"{': '.join(where)}: {cut(self.problem, 2 * MAX_PART)}"
+        return f"{text} (hint: {cut(self.hint)})" if self.hint else text

@@ -13,6 +13,9 @@ from harness.parser import ExpressionParser
 from harness.schema import validate_claim, validate_problem
 from harness.symbols import Declaration, SymbolTable
 
+MAX_SPEC_BYTES = 1_000_000  # bytes of a spec file, and characters of its YAML with the aliases expanded
+MAX_YAML_DEPTH = 40         # nesting of YAML collections (the library needs 6)
+
 
 @dataclass
 class Problem:
@@ -89,15 +92,58 @@ def load_library(paths):
 def load_problem(path):
     path = Path(path)
     try:
+        if path.stat().st_size > MAX_SPEC_BYTES:
+            raise SpecError(f"the file is larger than {MAX_SPEC_BYTES} bytes", file=path,
+                            hint="split it into several problem files")
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise SpecError(f"cannot read the file: {exc}", file=path) from None
     return build_problem(read_yaml(text, path), path)
 
 
+class BoundedLoader(yaml.SafeLoader):
+    """SafeLoader that refuses what would make validation or its messages unbounded: aliases that expand
+    the document past MAX_SPEC_BYTES (a "billion laughs"), recursive aliases, nesting past MAX_YAML_DEPTH."""
+
+    def compose_document(self):
+        node = super().compose_document()
+        _expanded_size(node, {}, set(), 0)
+        return node
+
+
+def _expanded_size(node, sizes, open_nodes, depth):
+    """Characters of the node with its aliases expanded (one per node, plus each scalar's length)."""
+    if id(node) in open_nodes:
+        raise SpecError("a recursive alias: a YAML node contains itself", hint="do not refer to an anchor inside it")
+    if id(node) in sizes:
+        return sizes[id(node)]
+    if depth > MAX_YAML_DEPTH:
+        raise SpecError(f"YAML nested deeper than {MAX_YAML_DEPTH} levels")
+    if isinstance(node, yaml.ScalarNode):
+        size = 1 + len(node.value)
+    else:
+        open_nodes.add(id(node))
+        children = [c for pair in node.value for c in pair] if isinstance(node, yaml.MappingNode) else node.value
+        size = 1
+        for child in children:
+            size += _expanded_size(child, sizes, open_nodes, depth + 1)
+            if size > MAX_SPEC_BYTES:
+                raise SpecError(f"the YAML aliases expand the document past {MAX_SPEC_BYTES} characters",
+                                hint="write the repeated parts out, or use fewer aliases")
+        open_nodes.discard(id(node))
+    sizes[id(node)] = size
+    return size
+
+
 def read_yaml(text, path):
+    if len(text) > MAX_SPEC_BYTES:
+        raise SpecError(f"the file is larger than {MAX_SPEC_BYTES} bytes", file=path)
     try:
-        return yaml.safe_load(text)
+        return yaml.load(text, Loader=BoundedLoader)
+    except SpecError as exc:
+        raise exc.located(file=path)
+    except RecursionError:
+        raise SpecError(f"YAML nested deeper than {MAX_YAML_DEPTH} levels", file=path) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
