@@ -2,6 +2,7 @@
 
 from collections import Counter
 from itertools import product
+from math import comb, prod
 
 import sympy as sp
 
@@ -9,6 +10,9 @@ from checks import kind
 from harness.engine import Comparison
 from harness.errors import SpecError
 from harness.fields import Expr, Integer, Names
+
+
+MAX_TERMS = 5_000  # terms of an expanded side: expand runs at lint (analyse), where nothing costly may run
 
 
 def index_symbols(raw, table):
@@ -28,8 +32,33 @@ def _occurrences(expr, indices):
     return total
 
 
+def expanded_terms(expr, side, known=None):
+    """A bound on the number of terms of sp.expand(expr), found without expanding; refused past MAX_TERMS.
+
+    Products multiply the counts, and (a sum of k terms)**n has comb(n + k - 1, k - 1) of them; expand
+    also works inside function arguments and denominators, so those are bounded too."""
+    known = {} if known is None else known
+    if expr in known:
+        return known[expr]
+    counts = [expanded_terms(a, side, known) for a in expr.args]
+    n = 1
+    if isinstance(expr, sp.Add):
+        n = sum(counts)
+    elif isinstance(expr, sp.Mul):
+        n = prod(counts)  # each count is at most MAX_TERMS
+    elif isinstance(expr, sp.Pow) and isinstance(expr.exp, sp.Rational) and abs(expr.exp) > 1:
+        k, e = counts[0], int(abs(expr.exp))
+        expanded = 1 if k == 1 else MAX_TERMS + 1 if e > MAX_TERMS else comb(e + k - 1, k - 1)
+        n = expanded if expr.exp > 0 or expanded > MAX_TERMS else 1  # a denominator is one term, expanded too
+    if n > MAX_TERMS:
+        raise SpecError(f"expanding it would give more than {MAX_TERMS} terms", field=side)
+    known[expr] = n
+    return n
+
+
 def einstein_terms(expr, indices, side):
     """[(term, free indices, summed indices)] of an expanded expression, with the repeated-index rule."""
+    expanded_terms(expr, side)
     terms = []
     for term in sp.Add.make_args(sp.expand(expr)):
         if term == 0:

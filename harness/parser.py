@@ -18,8 +18,25 @@ from harness.errors import SpecError
 
 MAX_LENGTH = 20_000
 MAX_EXPONENT = 1000
+# Loading computes nothing costly (issue 10 item 11): every value the parser builds is bounded, so that
+# lint, and the calculus the worker starts from, stay small. The library needs far less than each bound.
+MAX_NUMBER_BITS = 10_000  # about 3000 digits; factorial(1000) has 2568, and Python prints at most 4300
+MAX_NODES = 100_000       # nodes of an expression written out as a tree: given names and Dt repeat subtrees
+MAX_MATRIX_SIZE = 12      # rows and columns of a matrix (eye(n) goes to 12 too)
+MAX_MATRIX_POWER = 16     # |n| of M**n, an integer: sympy's own M**n simplifies, or diagonalizes for non-integers
 HINT = "expressions use SymPy syntax: * for products, ** for powers, f(x) for calls"
 EQUALS = re.compile(r"(?<![<>=!])=(?!=)")
+
+
+def _number_bits(expr):
+    """A bound on the bits of the numbers in expr**1, as SymPy spreads a power over them ((2*x)**n)."""
+    if isinstance(expr, sp.Rational):
+        return max((abs(expr.p) - 1).bit_length(), (expr.q - 1).bit_length())
+    if isinstance(expr, sp.Mul):
+        return sum(_number_bits(a) for a in expr.args)
+    if isinstance(expr, sp.Pow) and isinstance(expr.exp, sp.Rational):
+        return _number_bits(expr.base) * abs(expr.exp)
+    return 0
 
 
 class ExpressionParser:
@@ -31,6 +48,7 @@ class ExpressionParser:
         self.local = dict(local or {})  # given definitions, indices, multipliers
         self.bound = []                  # stack of {name: symbol} for integration variables
         self.text = ""
+        self.sizes = {}                  # id -> (object, tree size), for _tree_size
 
     def with_local(self, extra):
         parser = ExpressionParser(self.table, self.mechanics.canonical, {**self.local, **extra})
@@ -41,12 +59,40 @@ class ExpressionParser:
     def expression(self, text):
         """A scalar, a matrix, or (for YAML lists) a nested list of expressions."""
         if isinstance(text, list):
-            return sp.Matrix([self.expression(item) for item in text]) if not any(isinstance(i, list) for i in text) \
-                else sp.Matrix([[self.expression(x) for x in row] if isinstance(row, list) else [self.expression(row)]
-                                for row in text])
+            return self._yaml_matrix(text)
         if isinstance(text, bool) or not isinstance(text, (str, int, float)):
             raise SpecError(f"expected an expression, got {type(text).__name__} {text!r}", hint=HINT)
         return self._parse(str(text), mode="expression")
+
+    def _yaml_matrix(self, rows):
+        """A YAML list: [a, b, c] is a column, [[a, b], [c, d]] a matrix of rows of equal length."""
+        nested = [isinstance(row, list) for row in rows]
+        if any(nested) and not all(nested):
+            raise SpecError("a matrix mixes rows (lists) and single entries", hint="write [a, b, c] or [[a, b], [c, d]]")
+        lengths = [len(row) for row in rows] if rows and all(nested) else [1] * len(rows)
+        if not rows or 0 in lengths:
+            raise SpecError("an empty matrix (or matrix row)")
+        if len(set(lengths)) > 1:
+            raise SpecError(f"the rows of a matrix have different lengths: {', '.join(map(str, lengths))}")
+        if max(len(rows), lengths[0]) > MAX_MATRIX_SIZE:
+            raise SpecError(f"a matrix is too large (at most {MAX_MATRIX_SIZE} rows and columns)")
+        if any(isinstance(x, list) for row in rows if isinstance(row, list) for x in row):
+            raise SpecError("a matrix entry must be an expression, not a list", hint="write [[a, b], [c, d]]")
+        try:
+            if not all(nested):  # a column, or matrices stacked (sp.Matrix stacks [M1, M2])
+                items = [self.expression(item) for item in rows]
+                if len({isinstance(item, sp.MatrixBase) for item in items}) > 1:
+                    raise SpecError("a list mixes matrices and scalar entries", hint="write a matrix entry as a scalar")
+                return self._bounded(sp.Matrix(items))
+            return self._bounded(sp.Matrix([[self._scalar_entry(x) for x in row] for row in rows]))
+        except (ValueError, TypeError, sp.ShapeError) as exc:
+            raise SpecError(f"cannot build the matrix: {exc}") from None
+
+    def _scalar_entry(self, text):
+        value = self.expression(text)
+        if isinstance(value, sp.MatrixBase):
+            raise SpecError(f"a matrix entry must be a scalar, got the {value.rows}x{value.cols} matrix {text!r}")
+        return value
 
     def equation(self, text):
         """'lhs = rhs' -> (lhs, rhs); a bare expression means expr = 0."""
@@ -73,7 +119,7 @@ class ExpressionParser:
     def _parse(self, text, mode):
         if len(text) > MAX_LENGTH:
             raise SpecError(f"expression longer than {MAX_LENGTH} characters")
-        self.text, self.mode = text, mode
+        self.text, self.mode, self.sizes = text, mode, {}
         try:
             tree = ast.parse(text.strip(), mode="eval")
         except SyntaxError as exc:
@@ -94,7 +140,37 @@ class ExpressionParser:
         if method is None:
             raise SpecError(f"{type(node).__name__} is not allowed in an expression: {self._segment(node)!r}",
                             hint="only numbers, names, + - * / **, comparisons in conditions, and vocabulary calls")
-        return method(node)
+        return self._bounded(method(node))
+
+    def _bounded(self, value):
+        """The value, if its matrix shape, its tree size and its numbers are within the bounds."""
+        if isinstance(value, sp.MatrixBase) and 0 in value.shape:
+            raise SpecError("an empty matrix")
+        if isinstance(value, sp.MatrixBase) and max(value.shape) > MAX_MATRIX_SIZE:
+            raise SpecError(f"a {value.rows}x{value.cols} matrix is too large (at most {MAX_MATRIX_SIZE} rows and columns)")
+        if self._tree_size(value) > MAX_NODES:
+            raise SpecError(f"the expression is too large: more than {MAX_NODES} nodes once its names are written out",
+                            hint="a chain of given definitions each using the previous ones grows exponentially")
+        return value
+
+    def _tree_size(self, value):
+        """Nodes of the value written out as a tree, each shared subexpression counted where it occurs.
+
+        Counted once per distinct object (self.sizes lasts one parse), so the cost is that of the
+        objects built, however large the tree. Checks each new number's size on the way."""
+        known = self.sizes.get(id(value))
+        if known is not None:
+            return known[1]
+        if isinstance(value, sp.Rational) and max(abs(value.p), value.q).bit_length() > MAX_NUMBER_BITS:
+            raise SpecError(f"a number of more than {MAX_NUMBER_BITS} bits is too large in {self.text!r}")
+        parts = list(value) if isinstance(value, sp.MatrixBase) else getattr(value, "args", ())
+        size = 1
+        for part in parts:
+            size += self._tree_size(part)
+            if size > MAX_NODES:
+                break
+        self.sizes[id(value)] = (value, size)  # keeps the object alive, so its id is not reused
+        return size
 
     def _segment(self, node):
         return ast.get_source_segment(self.text.strip(), node) or self.text
@@ -105,7 +181,11 @@ class ExpressionParser:
             raise SpecError(f"{value!r} is not a number", hint=HINT)
         if isinstance(value, int):
             return sp.Integer(value)
-        return sp.Rational(self._segment(node))  # decimals are kept exact: 9.8 is 49/5
+        segment = self._segment(node)
+        exponent = re.search(r"[eE]([-+]?[0-9_]+)$", segment)
+        if exponent and (len(exponent.group(1)) > 6 or abs(int(exponent.group(1))) > MAX_NUMBER_BITS // 3):
+            raise SpecError(f"the number {segment} is too large (at most {MAX_NUMBER_BITS // 3} in its exponent)")
+        return sp.Rational(segment)  # decimals are kept exact: 9.8 is 49/5
 
     def _node_Name(self, node):
         name = node.id
@@ -140,12 +220,31 @@ class ExpressionParser:
         if op == "Pow":
             if getattr(right, "is_Number", False) and abs(right) > MAX_EXPONENT and getattr(left, "is_Number", False):
                 raise SpecError(f"exponent {right} is too large in {self.text!r}")
+            if isinstance(left, sp.MatrixBase):
+                return self._matrix_power(left, right)
+            if getattr(right, "is_Rational", False) and _number_bits(left) * abs(right) > MAX_NUMBER_BITS:
+                raise SpecError(f"the power {self._segment(node)!r} is too large "
+                                f"(a number of more than {MAX_NUMBER_BITS} bits)")
             return left ** right
         if op == "MatMult":
             return left * right
         if op == "BitXor":
             raise SpecError(f"'^' in {self.text!r}", hint="use ** for powers")
         raise SpecError(f"operator {op} is not allowed in {self.text!r}", hint=HINT)
+
+    def _matrix_power(self, m, n):
+        """M**n by repeated products: sympy's M**n simplifies at every step, or diagonalizes M."""
+        if not (getattr(n, "is_Integer", False) and abs(n) <= MAX_MATRIX_POWER):
+            raise SpecError(f"a matrix power takes an integer exponent between -{MAX_MATRIX_POWER} and "
+                            f"{MAX_MATRIX_POWER}, got {n} in {self.text!r}", hint="exp(M) is the matrix exponential")
+        if not m.is_square:
+            raise SpecError(f"a matrix power needs a square matrix, got {m.rows}x{m.cols}")
+        if n < 0:
+            m, n = vocabulary.FUNCTIONS["inv"][0](m), -n
+        result = sp.eye(m.rows)
+        for _ in range(int(n)):
+            result = self._bounded(result * m)
+        return result
 
     def _node_UnaryOp(self, node):
         operand = self.visit(node.operand)

@@ -116,7 +116,7 @@ def _describe(error):
     if error.validator == "additionalProperties":
         known = list(error.schema.get("properties", {}))
         extra = [k for k in error.instance if k not in known]
-        name = extra[0] if extra else "?"
+        name = str(extra[0]) if extra else "?"  # YAML keys may be numbers, null or booleans
         close = difflib.get_close_matches(name, known, n=1)
         hint = f"did you mean {close[0]!r}?" if close else f"allowed fields: {', '.join(known)}"
         return f"unknown field {name!r}", hint, name

@@ -15,6 +15,10 @@ import sympy as sp
 from harness.errors import SpecError
 
 CONSTANTS = {"pi": sp.pi, "E": sp.E, "I": sp.I, "oo": sp.oo}
+# det and inv expand at parse time (Berkowitz, and the adjugate's n^2 minors): their cost grows fast with
+# the size of a matrix of symbols (inv of 5x5 takes 1 s, of 8x8 45 s). The library needs 2x2.
+MAX_DET_SIZE = 6
+MAX_INV_SIZE = 4
 
 
 def _exp(x):
@@ -71,6 +75,9 @@ def _matrix_only(name, method):
     def apply(m):
         if not isinstance(m, sp.MatrixBase):
             raise SpecError(f"{name}() needs a matrix, got {m}")
+        bound = {"det": MAX_DET_SIZE, "adjugate_over_det": MAX_INV_SIZE}.get(method)
+        if bound is not None and max(m.shape) > bound:
+            raise SpecError(f"{name}() of a {m.rows}x{m.cols} matrix is refused (at most {bound}x{bound}: too costly)")
         if method == "adjugate_over_det":  # no Gaussian elimination with zero tests at parse time
             if not m.is_square:
                 raise SpecError(f"inv() needs a square matrix, got {m.shape[0]}x{m.shape[1]}")
@@ -119,7 +126,7 @@ FUNCTIONS = {
     "atanh": (sp.atanh, {1}),
     "Abs": (sp.Abs, {1}), "sign": (sp.sign, {1}),
     "re": (sp.re, {1}), "im": (sp.im, {1}), "conjugate": (sp.conjugate, {1}),
-    "gamma": (sp.gamma, {1}),
+    "gamma": (_bounded_integer_function(sp.gamma), {1}),  # gamma(n) is evaluated as (n - 1)!
     "factorial": (_bounded_integer_function(sp.factorial), {1}),
     "binomial": (_bounded_integer_function(sp.binomial), {2}),
     "erf": (sp.erf, {1}),
