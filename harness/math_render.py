@@ -28,6 +28,10 @@ from sympy.printing.mathml import MathMLPresentationPrinter
 
 MAX_MATHML = 40_000  # characters of MathML per entry; beyond that the entry is plain text
 MAX_TEXT = 2_000     # characters of the plain-text fallback
+# Printing is linear in the expression written out as a tree, which can be exponential in the objects
+# held (a given used twice in the next one): the parent renders a timed-out claim, so both are bounded.
+MAX_TYPESET_NODES = 5_000  # beyond, the MathML would be too large anyway; the entry is plain text
+MAX_TEXT_NODES = 20_000    # beyond, not even the plain text is printed
 MATHML_NS = "http://www.w3.org/1998/Math/MathML"
 DOTS = {1: "\u02d9", 2: "\u00a8", 3: "\u20db"}  # ˙ ¨ ⃛
 
@@ -225,6 +229,11 @@ def _entry(renderer, field, label, build, index=None, source=None):
     entry = {"field": field, "label": label}
     if index is not None:
         entry["index"] = index
+    nodes = tree_size(source, MAX_TYPESET_NODES)
+    if nodes > MAX_TYPESET_NODES:
+        entry["text"] = _text(source)
+        entry["error"] = f"too large to typeset (more than {MAX_TYPESET_NODES} nodes)"
+        return entry
     try:
         body = build()
     except Exception as exc:  # a printer failure must not cost the claim its record
@@ -240,7 +249,24 @@ def _entry(renderer, field, label, build, index=None, source=None):
     return entry
 
 
+def tree_size(value, limit):
+    """Nodes of the value written out as a tree, counted up to limit + 1 only (so the cost is bounded)."""
+    count, stack = 0, [value]
+    while stack and count <= limit:
+        item = stack.pop()
+        count += 1
+        if isinstance(item, dict):
+            stack.extend(item.values())
+        elif isinstance(item, (list, tuple, sp.MatrixBase)):
+            stack.extend(item)
+        else:
+            stack.extend(getattr(item, "args", ()))
+    return count
+
+
 def _text(value):
+    if tree_size(value, MAX_TEXT_NODES) > MAX_TEXT_NODES:
+        return f"(an expression of more than {MAX_TEXT_NODES} nodes)"
     try:
         text = str(value)
     except Exception:  # pragma: no cover - str of a SymPy object does not fail in practice

@@ -24,6 +24,7 @@ from harness.math_render import claim_math
 from harness.verdicts import Outcome, Verdict, is_ok
 
 MEMORY_LIMIT = 6 * 1024 ** 3  # bytes of address space per worker
+MAX_RESULT_TEXT = 10_000  # characters of each text a worker reports (a printed expression can be huge)
 
 
 def check_claim(claim, settings: Settings) -> Outcome:
@@ -60,14 +61,25 @@ def record(claim, outcome: Outcome, seconds: float, backends=()) -> dict:
         "note": claim.note,
         "erratum": claim.erratum,
         "corrects": f"{claim.problem.stem}/{claim.corrects}" if claim.corrects else None,
-        "steps": [p.as_dict() for p in outcome.parts] if outcome.parts else None,
+        "steps": _cut_texts([p.as_dict() for p in outcome.parts]) if outcome.parts else None,
         "failing_step": outcome.failing_part,
         "proved_alone": outcome.proved_alone(backends),
-        "counterexample": outcome.counterexample,
-        "detail": outcome.detail,
+        "counterexample": _cut_texts(outcome.counterexample),
+        "detail": _cut_texts(outcome.detail),
         "seconds": round(seconds, 3),
         "math": claim_math(claim),
     }
+
+
+def _cut_texts(value):
+    """The value with each string cut to MAX_RESULT_TEXT: the parent receives, stores and writes it."""
+    if isinstance(value, str) and len(value) > MAX_RESULT_TEXT:
+        return value[:MAX_RESULT_TEXT] + f" ... ({len(value) - MAX_RESULT_TEXT} more characters)"
+    if isinstance(value, dict):
+        return {k: _cut_texts(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_cut_texts(v) for v in value]
+    return value
 
 
 def _worker(connection, claim, settings):
