@@ -1,0 +1,7 @@
+# error: claim 'd'
+# error: field 'lhs'
+# error: det()
+source: {document: tests, chapter: 0, problem: x, page: 1}
+symbols: {a00: real, a01: real, a02: real, a03: real, a04: real, a05: real, a06: real, a07: real, a08: real, a10: real, a11: real, a12: real, a13: real, a14: real, a15: real, a16: real, a17: real, a18: real, a20: real, a21: real, a22: real, a23: real, a24: real, a25: real, a26: real, a27: real, a28: real, a30: real, a31: real, a32: real, a33: real, a34: real, a35: real, a36: real, a37: real, a38: real, a40: real, a41: real, a42: real, a43: real, a44: real, a45: real, a46: real, a47: real, a48: real, a50: real, a51: real, a52: real, a53: real, a54: real, a55: real, a56: real, a57: real, a58: real, a60: real, a61: real, a62: real, a63: real, a64: real, a65: real, a66: real, a67: real, a68: real, a70: real, a71: real, a72: real, a73: real, a74: real, a75: real, a76: real, a77: real, a78: real, a80: real, a81: real, a82: real, a83: real, a84: real, a85: real, a86: real, a87: real, a88: real}
+claims:
+  - {id: d, kind: identity, text: a 9x9 determinant, lhs: "det([[a00, a01, a02, a03, a04, a05, a06, a07, a08], [a10, a11, a12, a13, a14, a15, a16, a17, a18], [a20, a21, a22, a23, a24, a25, a26, a27, a28], [a30, a31, a32, a33, a34, a35, a36, a37, a38], [a40, a41, a42, a43, a44, a45, a46, a47, a48], [a50, a51, a52, a53, a54, a55, a56, a57, a58], [a60, a61, a62, a63, a64, a65, a66, a67, a68], [a70, a71, a72, a73, a74, a75, a76, a77, a78], [a80, a81, a82, a83, a84, a85, a86, a87, a88]])", rhs: "a00"}
