@@ -147,7 +147,7 @@ def validate_claim(raw, index, file):
     kinds = all_kinds()
     label = _claim_label({"claims": [raw]}, 0) if "id" in raw else f"#{index + 1}"
     name = raw.get("kind")
-    if name not in kinds:
+    if not isinstance(name, str) or name not in kinds:  # a list or a mapping is not even hashable
         close = difflib.get_close_matches(str(name), list(kinds), n=1)
         hint = f"did you mean {close[0]!r}?" if close else f"known kinds: {', '.join(sorted(kinds))}"
         raise SpecError(f"unknown kind {name!r}", file=file, claim=label, field="kind", hint=hint)

@@ -24,7 +24,7 @@ ITEM_11 = ["gamma-huge", "float-literal-huge", "power-tower", "power-of-product"
            "matrix-power", "det-9x9", "inv-9x9", "tensor-expand", "dt-nested", "given-chain-40"]
 ITEM_13 = ["alias-bomb", "recursive-alias", "deep-nesting", "long-message"]
 ITEM_14 = ["ragged-matrix", "mixed-matrix", "matrix-entry-matrix", "empty-matrix", "non-string-key",
-           "non-string-key-claim"]
+           "non-string-key-claim", "unhashable-kind"]
 
 
 def _limit_memory():
@@ -91,7 +91,7 @@ def test_a_spec_file_has_a_size_limit(tmp_path):
 
 @pytest.mark.parametrize("name", ITEM_14)
 def test_malformed_shapes_are_spec_errors(name):
-    """Issue 10 item 14: ragged, mixed and empty matrices, a matrix as an entry, and non-string keys
+    """Issue 10 item 14: ragged, mixed and empty matrices, a matrix as an entry, non-string keys, a list as kind
     get a spec error naming the file, claim and field, never a traceback."""
     assert_refused(HOSTILE / f"{name}.yaml")
 
