@@ -161,9 +161,8 @@ class ClaimItem(pytest.Item):
 
 def failure_report(result):
     """The text pytest shows for a claim that does not meet its expectation."""
-    from harness.report.json_report import failure_text
-
     from harness.language.verdicts import expectation
+    from harness.report.json_report import failure_text
 
     expected = expectation(result["expect"]) + ("" if result["expect"] else " (an erratum)")
     lines = [f"expected: the claim {expected}; verdict: {result['verdict']}", failure_text(result)]

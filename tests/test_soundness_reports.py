@@ -17,9 +17,9 @@ import pytest
 from click.testing import CliRunner
 
 from harness import cli
-from harness.report import json_report as reports
 from harness.language.errors import SpecError
 from harness.report import annotations, render_html, write_html
+from harness.report import json_report as reports
 from harness.report.html import safe_mathml
 
 ROOT = Path(__file__).parent.parent

@@ -116,7 +116,7 @@ def _describe(error):
     if error.validator == "additionalProperties":
         known = list(error.schema.get("properties", {}))
         extra = [k for k in error.instance if k not in known]
-        name = extra[0] if extra else "?"
+        name = str(extra[0]) if extra else "?"  # YAML keys may be numbers, null or booleans
         close = difflib.get_close_matches(name, known, n=1)
         hint = f"did you mean {close[0]!r}?" if close else f"allowed fields: {', '.join(known)}"
         return f"unknown field {name!r}", hint, name
@@ -147,7 +147,7 @@ def validate_claim(raw, index, file):
     kinds = all_kinds()
     label = _claim_label({"claims": [raw]}, 0) if "id" in raw else f"#{index + 1}"
     name = raw.get("kind")
-    if name not in kinds:
+    if not isinstance(name, str) or name not in kinds:  # a list or a mapping is not even hashable
         close = difflib.get_close_matches(str(name), list(kinds), n=1)
         hint = f"did you mean {close[0]!r}?" if close else f"known kinds: {', '.join(sorted(kinds))}"
         raise SpecError(f"unknown kind {name!r}", file=file, claim=label, field="kind", hint=hint)
