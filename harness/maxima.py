@@ -385,7 +385,7 @@ class MaximaPrinter(Printer):
 
     def _print_Limit(self, expr):
         e, z, z0, direction = expr.args
-        head = f"{self._quote('limit')}({self._print(e)}, {self._print(z)}, {self._print(z0)}"
+        head = f"{self._quote('cc_limit')}({self._print(e)}, {self._print(z)}, {self._print(z0)}"  # see PRELUDE
         if z0 in (sp.oo, -sp.oo) or str(direction) == "+-":
             return head + ")"
         return head + (", plus)" if str(direction) == "+" else ", minus)")
@@ -516,11 +516,16 @@ fpprec: 40$
 :lisp (defun retrieve (msg flag) (declare (ignore msg flag)) (merror "claimcheck: maxima asked a question"))
 cc_classify(r) := block([v],
   if r = 0 then return("zero"),
-  if not freeof(nounify(integrate), nounify(sum), nounify(limit), nounify(product), nounify(diff), nounify(at), r)
+  if not freeof(nounify(integrate), nounify(sum), nounify(limit), nounify(cc_limit), nounify(product), nounify(diff),
+                nounify(at), r)
     then return("unknown"),
   if listofvars(r) # [] then return("unknown"),
   v: errcatch(bfloat(cabs(rectform(r)))),
   if v # [] and bfloatp(first(v)) and first(v) > 1b-20 then "nonzero" else "unknown")$
+/* A limit that does not exist (und, ind, infinity) or is infinite is no value: a fresh symbol, so that
+   und - und, which Maxima simplifies to 0, cannot prove two such limits equal. */
+cc_limit([a]) := block([v: apply(limit, a)],
+  if freeof(und, ind, infinity, inf, minf, v) then v else gensym("cc_no_limit_"))$
 cc_positive(b) := block([s: errcatch(is(b > 0))], s # [] and first(s) = true)$
 cc_unsafe_ops: [asin, acos, atan, acot, asec, acsc, asinh, acosh, atanh, acoth, atan2, abs, signum, realpart,
   imagpart, conjugate, carg, cc_sign, floor, ceiling, unit_step, max, min]$

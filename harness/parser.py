@@ -22,18 +22,26 @@ HINT = "expressions use SymPy syntax: * for products, ** for powers, f(x) for ca
 EQUALS = re.compile(r"(?<![<>=!])=(?!=)")
 
 
+class BoundVariable(sp.Symbol):
+    """The variable of an integral, sum, limit or nsolve: a symbol of its own class, so that it is never
+    the problem's symbol of the same name (nor takes its assumptions, nor its `where` conditions), and
+    the same on both sides of a claim (two equal integrals cancel)."""
+
+
 class ExpressionParser:
     """Parses the expressions of one claim against its problem's symbols."""
 
-    def __init__(self, table, canonical=None, local=None):
+    def __init__(self, table, canonical=None, local=None, texts=None):
         self.table = table
         self.mechanics = vocabulary.Mechanics(table, canonical)
         self.local = dict(local or {})  # given definitions, indices, multipliers
+        self.texts = dict(texts or {})   # the spec text of each given definition
         self.bound = []                  # stack of {name: symbol} for integration variables
         self.text = ""
 
-    def with_local(self, extra):
-        parser = ExpressionParser(self.table, self.mechanics.canonical, {**self.local, **extra})
+    def with_local(self, extra, texts=None):
+        parser = ExpressionParser(self.table, self.mechanics.canonical, {**self.local, **extra},
+                                  {**self.texts, **(texts or {})})
         return parser
 
     # entry points ------------------------------------------------------------
@@ -113,7 +121,12 @@ class ExpressionParser:
             if name in scope:
                 return scope[name]
         if name in self.local:
+            if self.bound and name in self.texts:  # a definition inside a binding form: see the bound variables
+                return self._reparse(self.texts[name])
             return self.local[name]
+        if self.bound and name in self.table.functions:  # bare f(x): x may be bound here
+            function = self.table.functions[name]
+            return function(*[self._node_Name(ast.Name(arg)) for arg in function.declaration.function_args])
         found = self.table.lookup(name)
         if found is not None:
             return found
@@ -204,6 +217,15 @@ class ExpressionParser:
         raise SpecError(f"unknown function {name!r} in {self.text!r}",
                         hint="declare a generic function under symbols (f: {function: [x]}) or see the vocabulary")
 
+    def _reparse(self, text):
+        """A given definition parsed again where it is used: a bound variable of that name is meant there,
+        not the problem's symbol with its assumptions."""
+        saved = self.text, self.mode
+        try:
+            return self.expression(text)
+        finally:
+            self.text, self.mode = saved
+
     def _arity(self, name, args, arities):
         if len(args) not in arities:
             expected = " or ".join(map(str, sorted(arities)))
@@ -211,13 +233,17 @@ class ExpressionParser:
 
     # special forms: they bind variables or need literal arguments ------------
 
-    def _bound_variable(self, node, integer=False):
+    def _bound_variable(self, node, integer=False, bounds=()):
+        """A fresh variable: real (integer for a sum), of one sign when every bound has it; never the
+        declared symbol of that name, whose assumptions (x: positive) would not hold over the range."""
         if not isinstance(node, ast.Name):
             raise SpecError(f"expected a variable name, got {self._segment(node)!r}")
-        declared = self.table.symbol_named(node.id)
-        if declared is not None and declared.is_Symbol:
-            return node.id, declared
-        return node.id, sp.Symbol(node.id, integer=True) if integer else sp.Symbol(node.id, real=True)
+        assumptions = {"integer" if integer else "real": True}
+        for sign in ("positive", "negative", "nonnegative", "nonpositive"):
+            if bounds and all(getattr(b, f"is_extended_{sign}", None) is True for b in bounds):
+                assumptions[sign] = True
+                break
+        return node.id, BoundVariable(node.id, **assumptions)
 
     def _limits(self, nodes, integer=False):
         """Parse (x, a, b) tuples, binding each x for what follows."""
@@ -225,8 +251,8 @@ class ExpressionParser:
         self.bound.append(scope)
         for limit in nodes:
             if isinstance(limit, ast.Tuple) and len(limit.elts) == 3:
-                name, var = self._bound_variable(limit.elts[0], integer)
                 lo, hi = self.visit(limit.elts[1]), self.visit(limit.elts[2])
+                name, var = self._bound_variable(limit.elts[0], integer, (lo, hi))
                 scope[name] = var
                 limits.append((var, lo, hi))
             elif isinstance(limit, ast.Name) and not integer:
@@ -253,14 +279,14 @@ class ExpressionParser:
         finally:
             self.bound.pop()
 
-    def _bound_form(self, node, usage, mode=None):
+    def _bound_form(self, node, usage, mode=None, variable=None):
         """A call form(body, x, other): other is parsed as it stands, body with x bound.
 
-        Returns (x, other, body); limit, nsolve and subs share this shape.
+        Returns (x, other, body); limit, nsolve and subs share this shape. variable(node) makes x.
         """
         if len(node.args) != 3:
             raise SpecError(f"{usage} takes 3 arguments: {self.text!r}")
-        name, var = self._bound_variable(node.args[1])
+        name, var = (variable or self._bound_variable)(node.args[1])
         other = self.visit(node.args[2])
         self.bound.append({name: var})
         saved, self.mode = self.mode, mode or self.mode
@@ -270,9 +296,22 @@ class ExpressionParser:
             self.mode = saved
             self.bound.pop()
 
+    DIRECTIONS = {"+": "+", "-": "-"}
+
     def _form_limit(self, node):
-        var, point, body = self._bound_form(node, "limit(f, x, x0)")
-        return sp.Limit(body, var, point)
+        """limit(f, x, x0) is two-sided (it exists only if both one-sided limits agree);
+        limit(f, x, x0, "+") and limit(f, x, x0, "-") are one-sided, from above and from below."""
+        direction = "+-"
+        if len(node.args) == 4:
+            last = node.args[3]
+            if not (isinstance(last, ast.Constant) and last.value in self.DIRECTIONS):
+                raise SpecError(f"the direction of limit(f, x, x0, dir) is \"+\" or \"-\": {self.text!r}")
+            direction = self.DIRECTIONS[last.value]
+            node = ast.Call(node.func, node.args[:3], [])
+        var, point, body = self._bound_form(node, 'limit(f, x, x0) or limit(f, x, x0, "+")')
+        if point in (sp.oo, -sp.oo):  # a limit at infinity has one side
+            direction = "-" if point == sp.oo else "+"
+        return sp.Limit(body, var, point, direction)
 
     def _form_nsolve(self, node):
         var, guess, equation = self._bound_form(node, "nsolve(equation, x, guess)", mode="condition")
@@ -283,9 +322,31 @@ class ExpressionParser:
         return vocabulary.NSolve(sp.Lambda(var, equation), guess)
 
     def _form_subs(self, node):
-        """subs(f, s, value): f with s replaced by value; subs(diff(V(s), s), s, r) is V'(r)."""
-        var, value, f = self._bound_form(node, "subs(f, s, value)")
+        """subs(f, s, value): f with s replaced by value; subs(diff(V(s), s), s, r) is V'(r).
+
+        s is the problem's symbol of that name (f may reach it through a given, Dt or EL), so f was
+        simplified under s's assumptions: a value that may break them is refused.
+        """
+        var, value, f = self._bound_form(node, "subs(f, s, value)", variable=self._substituted_symbol)
+        self._check_substitution(var, value)
         return f.subs(var, value)
+
+    def _substituted_symbol(self, node):
+        if not isinstance(node, ast.Name):
+            raise SpecError(f"expected a variable name, got {self._segment(node)!r}")
+        declared = self.table.symbol_named(node.id)
+        return node.id, declared if declared is not None else sp.Symbol(node.id, real=True)
+
+    _KEPT_BY_VALUE = ("integer", "positive", "negative", "nonnegative", "nonpositive", "nonzero")
+
+    def _check_substitution(self, var, value):
+        if isinstance(value, sp.MatrixBase):
+            raise SpecError(f"subs() puts a number or an expression for {var}, not a matrix: {self.text!r}")
+        for flag in self._KEPT_BY_VALUE:
+            if var.assumptions0.get(flag) and getattr(value, f"is_{flag}") is not True:
+                raise SpecError(f"subs() puts {value} for {var}, which is declared {flag}, and {value} is not "
+                                f"known to be {flag}: {self.text!r}",
+                                hint=f"substitute a value known to be {flag}, or declare {var} real")
 
     def _form_diff(self, node):
         """diff(f, x), diff(f, x, n), diff(f, x, y), diff(f, x, 2, y): SymPy's forms."""

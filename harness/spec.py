@@ -174,7 +174,7 @@ def _load_claim(problem, raw, index):
             given[name] = parser.expression(text)
         except SpecError as exc:
             raise exc.located(**where, field=f"given.{name}")
-        parser = parser.with_local({name: given[name]})
+        parser = parser.with_local({name: given[name]}, texts={name: text})
     conditions = []
     for i, text in enumerate(raw.get("where") or []):
         try:

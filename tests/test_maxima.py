@@ -201,8 +201,8 @@ def test_derivatives_integrals_sums_limits():
     assert to_maxima(sp.Integral(x, (x, 0, 1))) == "'integrate(v_x, v_x, 0, 1)"
     assert to_maxima(sp.Integral(x, (x, 0, 1)), nouns=False) == "integrate(v_x, v_x, 0, 1)"
     assert to_maxima(sp.Sum(1 / n**2, (n, 1, sp.oo))) == "'sum(v_n^(-2), v_n, 1, inf)"
-    assert to_maxima(sp.Limit(sp.sin(x) / x, x, 0)) == "'limit((v_x^(-1))*sin(v_x), v_x, 0, plus)"
-    assert to_maxima(sp.Limit(1 / x, x, sp.oo)) == "'limit(v_x^(-1), v_x, inf)"
+    assert to_maxima(sp.Limit(sp.sin(x) / x, x, 0)) == "'cc_limit((v_x^(-1))*sin(v_x), v_x, 0, plus)"
+    assert to_maxima(sp.Limit(1 / x, x, sp.oo)) == "'cc_limit(v_x^(-1), v_x, inf)"
 
 
 # --------------------------------------------------------------------------------------
