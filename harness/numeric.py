@@ -108,6 +108,9 @@ class NumericPrinter(MpmathPrinter):
     def _print_Integral(self, e):
         if any(len(limit) != 3 for limit in e.limits):
             return super()._print_Integral(e)  # an indefinite integral: refused as SymPy refuses it
+        # Each variable printed under a fresh name: a variable named e, quad or mpf would capture mpmath's.
+        fresh = {variable: sp.Dummy() for variable, _, _ in e.limits}
+        e = e.xreplace(fresh)
         text = self._print(e.function)
         for variable, lower, upper in e.limits:  # innermost first
             text = f"quad(lambda {self._print(variable)}: {text}, ({self._print(lower)}, {self._print(upper)}))"

@@ -189,7 +189,7 @@ def assumptions_from(conditions, symbols):
             coefficient = expr.coeff(v)
             rest = sp.expand(expr - coefficient * v)
             if coefficient in (1, -1) and not rest.has(v) and v.is_real:
-                named = _stronger(sp.Symbol(f"{v.name}_where", real=True), v, flag)
+                named = _stronger(sp.Dummy(f"{v.name}_where", real=True), v, flag)  # a fresh name: x_where may be declared
                 if named is not None:
                     substitutions[v] = (named - rest) / coefficient
                 break
@@ -206,10 +206,13 @@ def _original(symbol, substitutions):
 def _stronger(symbol, base, flag):
     """A symbol named like `symbol`, with base's assumptions and the flag; None if they contradict."""
     assumptions = {k: v for k, v in base.assumptions0.items() if v is True and k in _KEPT}
-    assumptions[flag] = True
+    if flag == "nonzero" and not base.is_real:
+        assumptions["zero"] = False  # SymPy's nonzero means real and not zero: z != 0 leaves z complex
+    else:
+        assumptions[flag] = True
     if flag != "nonzero":
         assumptions["real"] = True
     try:
-        return sp.Symbol(symbol.name, **assumptions)
+        return type(symbol)(symbol.name, **assumptions)
     except Exception:  # inconsistent assumptions (a positive symbol said to be negative): leave it alone
         return None
