@@ -1,17 +1,23 @@
 from checks import kind
 from harness.engine import Comparison, pairs_of
+from harness.errors import SpecError
 from harness.fields import ExprList
 
 
-@kind("derivation", fields={"steps": ExprList("expressions, each claimed equal to the next")})
+def validate(claim):
+    """One step claims nothing: compared with itself, it would be proved."""
+    if len(claim.fields["steps"]) < 2:
+        raise SpecError("a derivation needs at least two steps, each claimed equal to the next", field="steps",
+                        hint="write the expressions of the chain, or use an identity claim (lhs = rhs)")
+
+
+@kind("derivation", fields={"steps": ExprList("expressions, each claimed equal to the next")}, validate=validate)
 def check(claim, engine):
     """A chain of equalities: a verdict per step; the claim fails at its first step that does not hold."""
     steps = claim.fields["steps"]
     texts = claim.raw["steps"]
     comparisons = [Comparison(f"{_short(texts[i])} = {_short(texts[i + 1])}", pairs_of(steps[i], steps[i + 1]))
                    for i in range(len(steps) - 1)]
-    if not comparisons:
-        return engine.compare([Comparison("single step", [(steps[0], steps[0])])])
     return engine.compare(comparisons, what="step")
 
 
