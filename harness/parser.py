@@ -35,13 +35,15 @@ class ExpressionParser:
         self.table = table
         self.mechanics = vocabulary.Mechanics(table, canonical)
         self.local = dict(local or {})  # given definitions, indices, multipliers
-        self.texts = dict(texts or {})   # the spec text of each given definition
+        self.texts = dict(texts or {})   # given name -> (its spec text, the local names it could use)
         self.bound = []                  # stack of {name: symbol} for integration variables
+        self.reparsed = {}               # (given name, bound scopes) -> its value there
         self.text = ""
 
     def with_local(self, extra, texts=None):
+        visible = frozenset(self.local)
         parser = ExpressionParser(self.table, self.mechanics.canonical, {**self.local, **extra},
-                                  {**self.texts, **(texts or {})})
+                                  {**self.texts, **{name: (text, visible) for name, text in (texts or {}).items()}})
         return parser
 
     # entry points ------------------------------------------------------------
@@ -122,7 +124,7 @@ class ExpressionParser:
                 return scope[name]
         if name in self.local:
             if self.bound and name in self.texts:  # a definition inside a binding form: see the bound variables
-                return self._reparse(self.texts[name])
+                return self._reparse(name)
             return self.local[name]
         if self.bound and name in self.table.functions:  # bare f(x): x may be bound here
             function = self.table.functions[name]
@@ -217,14 +219,19 @@ class ExpressionParser:
         raise SpecError(f"unknown function {name!r} in {self.text!r}",
                         hint="declare a generic function under symbols (f: {function: [x]}) or see the vocabulary")
 
-    def _reparse(self, text):
+    def _reparse(self, name):
         """A given definition parsed again where it is used: a bound variable of that name is meant there,
-        not the problem's symbol with its assumptions."""
-        saved = self.text, self.mode
-        try:
-            return self.expression(text)
-        finally:
-            self.text, self.mode = saved
+        not the problem's symbol with its assumptions. Once per scope: givens that use each other stay linear."""
+        key = (name, tuple(tuple(scope.items()) for scope in self.bound))
+        if key not in self.reparsed:
+            text, visible = self.texts[name]
+            saved = self.text, self.mode, self.local
+            self.local = {k: v for k, v in self.local.items() if k in visible}  # not the givens after it
+            try:
+                self.reparsed[key] = self.expression(text)
+            finally:
+                self.text, self.mode, self.local = saved
+        return self.reparsed[key]
 
     def _arity(self, name, args, arities):
         if len(args) not in arities:
@@ -296,7 +303,7 @@ class ExpressionParser:
             self.mode = saved
             self.bound.pop()
 
-    DIRECTIONS = {"+": "+", "-": "-"}
+    DIRECTIONS = ("+", "-")  # from above, from below
 
     def _form_limit(self, node):
         """limit(f, x, x0) is two-sided (it exists only if both one-sided limits agree);
@@ -306,7 +313,7 @@ class ExpressionParser:
             last = node.args[3]
             if not (isinstance(last, ast.Constant) and last.value in self.DIRECTIONS):
                 raise SpecError(f"the direction of limit(f, x, x0, dir) is \"+\" or \"-\": {self.text!r}")
-            direction = self.DIRECTIONS[last.value]
+            direction = last.value
             node = ast.Call(node.func, node.args[:3], [])
         var, point, body = self._bound_form(node, 'limit(f, x, x0) or limit(f, x, x0, "+")')
         if point in (sp.oo, -sp.oo):  # a limit at infinity has one side

@@ -92,7 +92,7 @@ split:
     from: "new: int_0^1 log(x)/(1 + x) dx = -pi^2/12 (a classic; the alternating zeta(2)/2)"
     proves: maxima
     maxima_strategy: nouns
-    sympy_result: nonzero   # SymPy's doit gives a wrong closed form: it calls the true claim nonzero
+    sympy_result: unknown   # SymPy's doit gives no usable closed form (with x real, not known to be >= 0, it was a wrong one)
     symbols: {}
     lhs: "integrate(log(x)/(1 + x), (x, 0, 1))"
     rhs: "-pi**2/12"
