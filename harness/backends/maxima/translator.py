@@ -328,7 +328,7 @@ class MaximaPrinter(Printer):
 
     def _print_Limit(self, expr):
         e, z, z0, direction = expr.args
-        head = f"{self._quote('limit')}({self._print(e)}, {self._print(z)}, {self._print(z0)}"
+        head = f"{self._quote('cc_limit')}({self._print(e)}, {self._print(z)}, {self._print(z0)}"  # see prelude.mac
         if z0 in (sp.oo, -sp.oo) or str(direction) == "+-":
             return head + ")"
         return head + (", plus)" if str(direction) == "+" else ", minus)")
