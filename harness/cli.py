@@ -255,13 +255,25 @@ def kinds():
 
 
 @main.command("schema")
-@click.option("--write", is_flag=True, help="Rewrite the shipped harness/language/claim.schema.json.")
-def schema_command(write):
-    """Print the JSON Schema of the claim format."""
+@click.option("--write", is_flag=True,
+              help="Rewrite harness/language/claim.schema.json of the source checkout this claimcheck runs from.")
+@click.option("-o", "--output", type=click.Path(dir_okay=False, writable=True, path_type=Path), metavar="FILE",
+              help="Write the schema to FILE instead of printing it.")
+def schema_command(write, output):
+    """Print the JSON Schema of the claim format (draft-07, for editors: see the README's Editor support)."""
     text = json.dumps(schema.full_schema(), indent=2) + "\n"
-    if write:
-        schema.SHIPPED.write_text(text, encoding="utf-8")
-    else:
+    if write and output is None:
+        output = schema.checkout_copy()
+        if output is None:  # an installed package: its files belong to the package manager
+            raise click.UsageError(f"--write rewrites the schema of a claimcheck source checkout, and this "
+                                   f"claimcheck is installed at {schema.SHIPPED.parent.parent}; "
+                                   f"use --output FILE to write the schema elsewhere")
+    if output is None:
         click.echo(text, nl=False)
+        return
+    try:
+        output.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise click.UsageError(printable(f"cannot write {str(output)!r}: {exc}", keep="")) from None
 if __name__ == "__main__":
     main()

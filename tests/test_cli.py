@@ -95,7 +95,7 @@ def test_shipped_schema_is_current_and_accepts_the_library():
     import yaml
     shipped = json.loads(schema.SHIPPED.read_text())
     assert shipped == schema.full_schema(), "run `claimcheck schema --write`"
-    validator = jsonschema.Draft202012Validator(shipped)
+    validator = jsonschema.Draft7Validator(shipped)
     for path in sorted((ROOT / "problems").rglob("*.yaml")):
         errors = list(validator.iter_errors(yaml.safe_load(path.read_text())))
         assert not errors, f"{path}: {errors[0].message}"

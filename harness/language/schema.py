@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import difflib
 import json
+import tomllib
 from functools import lru_cache
 from pathlib import Path
 
@@ -18,6 +19,10 @@ from harness.language.kinds import all_kinds
 from harness.language.symbols import FLAGS, NAME_SCHEMA
 
 SHIPPED = Path(__file__).with_name("claim.schema.json")
+# Draft-07, the newest draft the YAML language server (VS Code, vim, Emacs...) supports: the schema
+# uses no later keyword, and the loader validates with the same draft's validator.
+DRAFT = "http://json-schema.org/draft-07/schema#"
+VALIDATOR = jsonschema.Draft7Validator
 NAME = NAME_SCHEMA
 NAMES = {"type": "array", "items": NAME, "uniqueItems": True}
 EXPR = {"type": ["string", "number"]}
@@ -95,15 +100,26 @@ def full_schema():
         "allOf": [{"if": {"properties": {"kind": {"const": k.name}}}, "then": kind_schema(k)}
                   for k in kinds.values()],
     }
-    return {"$schema": "https://json-schema.org/draft/2020-12/schema",
+    return {"$schema": DRAFT,
             "$id": "https://claimcheck.invalid/claim.schema.json",
             "title": "claimcheck problem file", **schema}
+
+
+def checkout_copy():
+    """The shipped copy when this harness runs from a source checkout of claimcheck (pyproject.toml of
+    project claimcheck beside harness/), else None: an installed package is never rewritten."""
+    pyproject = SHIPPED.parent.parent.parent / "pyproject.toml"
+    try:
+        name = tomllib.loads(pyproject.read_text(encoding="utf-8")).get("project", {}).get("name")
+    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
+        return None
+    return SHIPPED if name == "claimcheck" else None
 
 
 @lru_cache(maxsize=None)
 def _validator(kind_name=None):
     schema = BASE if kind_name is None else kind_schema(all_kinds()[kind_name])
-    return jsonschema.Draft202012Validator(schema)
+    return VALIDATOR(schema)
 
 
 def _first_error(validator, document):
