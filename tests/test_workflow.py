@@ -101,3 +101,13 @@ def test_actionlint_is_really_checking(actionlint, tmp_path):
     bad.write_text("on: push\njobs:\n  a:\n    runs-on: ubuntu-latest\n    steps:\n      - run: echo ${{ github.no_such }}\n")
     result = subprocess.run([*actionlint, str(bad)], capture_output=True, text=True, timeout=300)
     assert result.returncode != 0 and "no_such" in result.stdout + result.stderr
+
+
+def test_a_newer_push_never_cancels_a_pages_deployment_in_progress():
+    """Issue 14 item 7: the checks of an older run are cancelled, the deployment is not (a `pages` group of its own,
+    as in GitHub's Pages starter workflow); a workflow-level group that cancels would cancel the deploy job too."""
+    document, jobs = workflow(), workflow()["jobs"]
+    assert document.get("concurrency", {}).get("cancel-in-progress") in (None, False), "no cancelling workflow group"
+    assert jobs["pages"]["concurrency"] == {"group": "pages", "cancel-in-progress": False}
+    verify = jobs["verify"]["concurrency"]
+    assert verify["cancel-in-progress"] is True and "github.ref" in verify["group"] and verify["group"] != "pages"

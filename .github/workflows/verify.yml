@@ -13,12 +13,13 @@ on:
 permissions:
   contents: read
 
-concurrency:
-  group: verify-${{ github.ref }}
-  cancel-in-progress: true
-
+# Concurrency is per job, not per workflow: a newer push cancels the older run's checks, but never
+# a Pages deployment in progress (one that is cancelled half-way can leave the site broken).
 jobs:
   verify:
+    concurrency:
+      group: verify-${{ github.ref }}
+      cancel-in-progress: true
     runs-on: ubuntu-latest
     timeout-minutes: 90
     steps:
@@ -87,6 +88,11 @@ jobs:
   pages:
     needs: verify
     if: always() && github.event_name == 'push' && github.ref == 'refs/heads/main' && needs.verify.result != 'cancelled'
+    # As GitHub's Pages starter workflow: one deployment at a time, the one in progress is finished,
+    # and only the newest waiting one follows it.
+    concurrency:
+      group: pages
+      cancel-in-progress: false
     runs-on: ubuntu-latest
     permissions:
       pages: write
