@@ -8,10 +8,16 @@ runs through the harness runner in its own forked worker, so a hanging claim is
 cut at --claim-timeout like in `claimcheck run`. -k, -x, --lf and pytest-xdist
 (-n) work as for any test.
 
-What is collected: every YAML file under a directory named `problems` (relative
-to the rootdir), and a YAML file named on the command line whose top level has
-`source:` and `claims:`. Other YAML, such as the harness's own test data under
-tests/, is left alone.
+What is collected, only where asked: the YAML files under the folders of the ini
+option `claimcheck_paths` (relative to the configuration file: this project sets
+`problems`; nothing by default, so that the plugin leaves alone the YAML of any
+other project in an environment where claimcheck is installed), and a YAML file
+named on the command line whose top level has `source:` and `claims:`. Other
+YAML, such as the harness's own test data under tests/, is left alone.
+
+Being active in every pytest session, the plugin imports nothing heavy at start-up:
+the backends (SymPy, Maxima), the loader and the runner are imported when a claim
+is collected or run.
 """
 
 from __future__ import annotations
@@ -20,7 +26,6 @@ from collections import Counter
 from pathlib import Path
 
 import pytest
-import yaml
 
 from harness.settings import BACKEND_CHOICES, DEFAULT_BACKEND, DEFAULTS, Settings
 
@@ -37,18 +42,32 @@ def pytest_addoption(parser):
                     help=f"seconds per claim (default {DEFAULTS.timeout:g}); a claim that runs over is inconclusive")
     group.addoption("--claim-backend", choices=BACKEND_CHOICES, default=DEFAULT_BACKEND,
                     help=f"the computer algebra (default {DEFAULT_BACKEND}: every installed backend)")
+    parser.addini("claimcheck_paths", type="paths", default=[],
+                  help="folders whose YAML specs are collected as claims, relative to the configuration file "
+                       "(default none: only spec files named on the command line)")
 
 
-_SLOTS, _BACKENDS = pytest.StashKey(), pytest.StashKey()
+_SLOTS, _BACKENDS, _FOLDERS = pytest.StashKey(), pytest.StashKey(), pytest.StashKey()
 
 
 def pytest_configure(config):
     config.pluginmanager.register(VerdictTally(), "claimcheck-tally")
-    from harness import backends
-    try:  # --claim-backend as backend names; a named backend that is not installed is a usage error
-        config.stash[_BACKENDS] = backends.choose(config.getoption("claim_backend"))
-    except backends.BackendUnavailable as exc:
-        raise pytest.UsageError(str(exc)) from None
+
+
+def _backends(config):
+    """--claim-backend as backend names, chosen once a claim is collected (harness.backends imports SymPy)."""
+    if _BACKENDS not in config.stash:
+        from harness import backends
+        try:  # a named backend that is not installed is a usage error
+            config.stash[_BACKENDS] = backends.choose(config.getoption("claim_backend"))
+        except backends.BackendUnavailable as exc:
+            raise pytest.UsageError(str(exc)) from None
+    return config.stash[_BACKENDS]
+
+
+def pytest_collection_modifyitems(config, items):
+    if any(isinstance(item, ClaimItem) for item in items):
+        _backends(config)  # a missing backend stops the session before any claim runs
 
 
 def _slots(config, settings):
@@ -75,7 +94,15 @@ def _explicit_paths(config):
     return paths
 
 
+def _claim_folders(config):
+    if _FOLDERS not in config.stash:
+        config.stash[_FOLDERS] = [Path(folder).resolve() for folder in config.getini("claimcheck_paths")]
+    return config.stash[_FOLDERS]
+
+
 def _top_level(path):
+    import yaml
+
     try:
         document = yaml.safe_load(path.read_text(encoding="utf-8"))
     except Exception:  # malformed YAML: the loader reports it properly
@@ -88,11 +115,7 @@ def is_claim_spec(file_path, config) -> bool:
     file_path = Path(file_path)
     if file_path.suffix not in SUFFIXES:
         return False
-    try:
-        relative = file_path.resolve().relative_to(Path(config.rootpath).resolve())
-    except ValueError:
-        relative = file_path
-    if "problems" in relative.parts[:-1]:
+    if any(file_path.resolve().is_relative_to(folder) for folder in _claim_folders(config)):
         document = _top_level(file_path)
         return document is None or "claims" in document or "source" in document
     if file_path.resolve() in _explicit_paths(config):
@@ -140,7 +163,7 @@ class ClaimItem(pytest.Item):
 
         option = self.config.getoption
         settings = Settings(samples=option("claim_samples"), seed=option("claim_seed"),
-                            timeout=option("claim_timeout"), backends=self.config.stash[_BACKENDS])
+                            timeout=option("claim_timeout"), backends=_backends(self.config))
         (result,) = run_claims([self.claim], settings, jobs=1, slots=_slots(self.config, settings))
         self.result = result
         self.user_properties.extend([("claim", result["id"]), ("kind", result["kind"]),

@@ -1,5 +1,6 @@
 """The pytest plugin: claims as test items, through the real runner, with -k, -x, --lf and pytest-xdist."""
 
+import os
 import re
 import subprocess
 import sys
@@ -66,13 +67,20 @@ def project(tmp_path):
     (tmp_path / "tests" / "cases" / "case.yaml").write_text(TRIG.replace('rhs: "1"', 'rhs: "1"\n    test: {verdict: proved}'))
     (tmp_path / "tests" / "invalid").mkdir()
     (tmp_path / "tests" / "invalid" / "bad.yaml").write_text("source: {document: x}\nclaims: [1]\n")
-    (tmp_path / "pytest.ini").write_text("[pytest]\n")
+    (tmp_path / "pytest.ini").write_text("[pytest]\nclaimcheck_paths = problems\n")  # the plugin collects only there
     return tmp_path
+
+
+def this_checkout():
+    """The environment in which a pytest run in another folder imports this checkout's harness (not an installed one)."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
+    return env
 
 
 def pytest_run(cwd, *args, timeout=600):
     result = subprocess.run([sys.executable, "-m", "pytest", "-p", "no:randomly", "--claim-samples", "30", *args],
-                            capture_output=True, text=True, cwd=cwd, timeout=timeout)
+                            capture_output=True, text=True, cwd=cwd, timeout=timeout, env=this_checkout())
     return result.returncode, result.stdout + result.stderr
 
 
@@ -173,11 +181,10 @@ def test_the_project_tests_collect_no_claims():
     assert not [line for line in result.stdout.splitlines() if ".yaml::" in line or ".yml::" in line]
 
 
-@pytest.mark.skipif(not __import__("harness.backends.maxima").maxima.available(), reason="maxima is not installed")
+@pytest.mark.skipif(not __import__("harness.backends.maxima").backends.maxima.available(), reason="maxima is not installed")
 def test_one_maxima_serves_the_whole_session(project, tmp_path):
-    import os
     log = tmp_path / "starts.log"
-    env = {**os.environ, "CLAIMCHECK_MAXIMA": str(HERE / "fake_maxima.py"), "FAKE_MAXIMA_LOG": str(log)}
+    env = {**this_checkout(), "CLAIMCHECK_MAXIMA": str(HERE / "fake_maxima.py"), "FAKE_MAXIMA_LOG": str(log)}
     result = subprocess.run([sys.executable, "-m", "pytest", "-p", "no:randomly", "--claim-samples", "30", "problems"],
                             capture_output=True, text=True, cwd=project, timeout=600, env=env)
     assert "2 failed, 3 passed" in result.stdout, result.stdout
