@@ -47,7 +47,7 @@ def pytest_addoption(parser):
                        "(default none: only spec files named on the command line)")
 
 
-_SLOTS, _BACKENDS, _FOLDERS = pytest.StashKey(), pytest.StashKey(), pytest.StashKey()
+_SLOTS, _BACKENDS, _FOLDERS = pytest.StashKey[object](), pytest.StashKey[tuple](), pytest.StashKey[list]()
 
 
 def pytest_configure(config):
