@@ -25,7 +25,7 @@ from harness.backends.maxima.errors import (
                                             MaximaUnavailable,
 )
 from harness.backends.maxima.ladder import QUICK_STRATEGIES, STRATEGIES, prove, prove_zero
-from harness.backends.maxima.session import (
+from harness.backends.maxima.process import (
                                             WALL_PER_CPU,
                                             MaximaSession,
                                             available,

@@ -12,7 +12,7 @@ from harness.backends.maxima.errors import (
     MaximaTranslationError,
     MaximaUnavailable,
 )
-from harness.backends.maxima.session import MaximaSession, available, result_statement, session
+from harness.backends.maxima.process import MaximaSession, available, result_statement, session
 from harness.backends.maxima.translator import NameTable, assumption_code, to_maxima
 from harness.backends.result import SymbolicResult
 
