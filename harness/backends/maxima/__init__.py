@@ -5,7 +5,7 @@ Three parts:
 - translator: SymPy expressions in jet form (plain symbols, generic functions and their
   derivatives, integrals, sums, limits) printed as Maxima syntax, one _print_<Node> method per
   node type, and the declarations of what SymPy knows of each symbol.
-- session: one long-lived Maxima process per worker process, started lazily and fed many requests
+- process: one long-lived Maxima process per worker process, started lazily and fed many requests
   over pipes; the prelude it runs at start is prelude.mac.
 - ladder: prove_zero(), a ladder of Maxima strategies, each under its own time limit.
 
