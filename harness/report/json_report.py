@@ -49,10 +49,11 @@ def versions(chosen=()):
 
 
 def json_report(results, *, settings, seconds, unchecked=0, notice=None):
+    settings = backends.resolve(settings)
     return {
         "version": __version__,
         "run": {"seed": settings.seed, "samples": settings.samples, "timeout": settings.timeout,
-                "backends": list(settings.backends), "notice": notice,
+                "backends": list(settings.backends or ()), "notice": notice,
                 "seconds": round(seconds, 2), "versions": versions(settings.backends), "unchecked_statements": unchecked},
         "claims": results,
         "summary": summary(results),

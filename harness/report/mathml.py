@@ -225,7 +225,7 @@ def _is_equation(value):
     return isinstance(value, tuple) and len(value) == 2 and all(_is_math(v) or isinstance(v, (int, float)) for v in value)
 
 
-def _entry(renderer, field, label, build, index=None, source=None):
+def _entry(field, label, build, index=None, source=None):
     entry = {"field": field, "label": label}
     if index is not None:
         entry["index"] = index
@@ -279,9 +279,9 @@ def field_entries(renderer, name, value):
     if value is None or isinstance(value, (bool, str)) or (isinstance(value, (int, float)) and not _is_math(value)):
         return []
     if _is_math(value):
-        return [_entry(renderer, name, name, lambda: renderer.expression(value), source=value)]
+        return [_entry(name, name, lambda: renderer.expression(value), source=value)]
     if _is_equation(value):
-        return [_entry(renderer, name, name, lambda: renderer.row(value[0], "=", value[1]), source=value)]
+        return [_entry(name, name, lambda: renderer.row(value[0], "=", value[1]), source=value)]
     if isinstance(value, dict):
         return _mapping_entries(renderer, name, value)
     if isinstance(value, (list, tuple)):
@@ -292,11 +292,11 @@ def field_entries(renderer, name, value):
         for i, item in enumerate(items):
             label = f"{_singular(name)} {i + 1}" if len(items) > 1 else name
             if isinstance(item, dict):
-                entries.append(_entry(renderer, name, label, lambda item=item: _mapping(renderer, item), i, item))
+                entries.append(_entry(name, label, lambda item=item: _mapping(renderer, item), i, item))
             elif _is_equation(item):
-                entries.append(_entry(renderer, name, label, lambda item=item: renderer.row(item[0], "=", item[1]), i, item))
+                entries.append(_entry(name, label, lambda item=item: renderer.row(item[0], "=", item[1]), i, item))
             else:
-                entries.append(_entry(renderer, name, label, lambda item=item: renderer.expression(item), i, item))
+                entries.append(_entry(name, label, lambda item=item: renderer.expression(item), i, item))
         return entries
     return []
 
@@ -312,7 +312,7 @@ def _mapping_entries(renderer, name, value):
             build = lambda key=key, item=item: "<mrow>" + renderer.name(key) + "<mo>=</mo>" + renderer.expression(item) + "</mrow>"
         else:
             build = lambda key=key, item=item: renderer.row(key, "\u21a6", item)
-        entry = _entry(renderer, name, label, build, i, item)
+        entry = _entry(name, label, build, i, item)
         entry["key"] = str(key)
         entries.append(entry)
     return entries
@@ -346,12 +346,12 @@ def claim_math(claim) -> list[dict]:
         entries = []
         if _is_math(fields.get("lhs")) and _is_math(fields.get("rhs")):
             lhs, rhs = fields.pop("lhs"), fields.pop("rhs")
-            entries.append(_entry(renderer, "lhs = rhs", "lhs = rhs", lambda: renderer.row(lhs, "=", rhs),
+            entries.append(_entry("lhs = rhs", "lhs = rhs", lambda: renderer.row(lhs, "=", rhs),
                                   source=(lhs, rhs)))
         for name, value in fields.items():
             entries.extend(field_entries(renderer, name, value))
         if claim.where:
-            entries.append(_entry(renderer, "where", "where", lambda: renderer.row(*_commas(claim.where)),
+            entries.append(_entry("where", "where", lambda: renderer.row(*_commas(claim.where)),
                                   source=claim.where))
         return entries
     except Exception as exc:  # the report must never lose a claim over its math
