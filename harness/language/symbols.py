@@ -10,6 +10,7 @@ functions of t do not (d/dt of dT/dq'(q(t), q'(t)) comes out wrong).
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 
@@ -27,6 +28,7 @@ DEFAULT_RANGES = {
     "complex": (-5.0, 5.0),
 }
 DERIVATIVE_SUFFIXES = {"_dot": 1, "_ddot": 2, "_dddot": 3}
+MAX_RANGE = 1e300  # bounds of a declared range: finite, and far from overflow
 IDENTIFIER = r"^[A-Za-z][A-Za-z0-9_]*$"  # every name a spec declares: symbols, functions, indices, ids
 NAME = re.compile(IDENTIFIER)
 NAME_SCHEMA = {"type": "string", "pattern": IDENTIFIER}
@@ -80,6 +82,10 @@ class Declaration:
         rng = spec.get("range")
         if rng is not None:
             lo, hi = rng
+            if not all(math.isfinite(v) and abs(v) <= MAX_RANGE for v in (lo, hi)):
+                raise SpecError(f"range [{lo}, {hi}] is not finite", **where,
+                                hint=f"a range bounds the samples: finite numbers within ±{MAX_RANGE:g}; "
+                                     "without a range the whole domain is sampled")
             if not lo < hi:
                 raise SpecError(f"range [{lo}, {hi}] is empty", **where, hint="write [low, high] with low < high")
             rng = (lo, hi)
