@@ -101,11 +101,12 @@ def _claim_folders(config):
 
 
 def _top_level(path):
-    import yaml
+    from harness.language.errors import SpecError
+    from harness.language.spec import read_yaml
 
-    try:
-        document = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except Exception:  # malformed YAML: the loader reports it properly
+    try:  # the loader's own bounded reading: an alias bomb costs nothing here either
+        document = read_yaml(path.read_text(encoding="utf-8"), path)
+    except (SpecError, OSError, UnicodeDecodeError):  # the loader reports it properly
         return None
     return document if isinstance(document, dict) else {}
 
