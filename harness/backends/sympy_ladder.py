@@ -152,7 +152,7 @@ def _original(symbol, substitutions):
 
 def _stronger(symbol, base, flag):
     """A symbol named like `symbol`, with base's assumptions and the flag; None if they contradict."""
-    assumptions = {k: v for k, v in base.assumptions0.items() if v is True and k in _KEPT}
+    assumptions: dict[str, bool] = {k: v for k, v in base.assumptions0.items() if v is True and k in _KEPT}
     if flag == "nonzero" and not base.is_real:
         assumptions["zero"] = False  # SymPy's nonzero means real and not zero: z != 0 leaves z complex
     else:
