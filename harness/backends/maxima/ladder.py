@@ -36,10 +36,11 @@ STRATEGIES = (
     ("factor", "factor(cc_e)"),
     # sqrt(u^2) = abs(u), decided by the assumptions: sound only when every symbol is real and every
     # root a square root (domain: real would take (-8)^(1/3) as -2, SymPy's principal root is not)
-    ("factor-real", "if cc_real(cc_e) then ratsimp(ev(scanmap(factor, cc_e), domain: real)) else cc_skip"),
+    # (checked on the factored form, whose radicands are the ones domain: real rewrites)
+    ("factor-real", "block([cc_f: scanmap(factor, cc_e)], if cc_real(cc_f) then ratsimp(ev(cc_f, domain: real)) else cc_skip)"),
     # and then radicands polynomial in sin and cos made canonical (cc_real excludes inverse functions)
     ("factor-real-trigreduce",
-     "if cc_real(cc_e) then ratsimp(trigreduce(ev(scanmap(factor, cc_e), domain: real))) else cc_skip"),
+     "block([cc_f: scanmap(factor, cc_e)], if cc_real(cc_f) then ratsimp(trigreduce(ev(cc_f, domain: real))) else cc_skip)"),
     ("radcan", "if cc_safe(cc_e) then radcan(cc_e) else cc_skip"),
     ("logcontract", "if cc_safe(cc_e) then ratsimp(radcan(logcontract(cc_e))) else cc_skip"),
     ("exponentialize-radcan", "block([cc_x: exponentialize(cc_e)], if cc_safe(cc_x) then radcan(cc_x) else cc_skip)"),

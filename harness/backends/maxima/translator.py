@@ -422,9 +422,20 @@ def assumption_code(exprs, conditions=(), names: NameTable | None = None):
             out.append(f"assume({m} <= 0)")
         elif s.is_nonzero and s.is_real:
             out.append(f"assume(notequal({m}, 0))")
+    out.extend(_function_code(exprs, names))
     for c in conditions:
         out.extend(_condition_code(c, printer))
     return out
+
+
+def _function_code(exprs, names):
+    """declare(f, complex) for each generic function not known real: Maxima's strategies that assume
+    real values (factor-real) then leave it, and its derivatives, alone."""
+    complex_names = set()
+    for e in exprs:
+        complex_names |= {node.func.__name__ for node in sp.preorder_traversal(sp.sympify(e))
+                          if isinstance(node, AppliedUndef) and not node.is_real}
+    return [f"declare({names.function(name)}, complex)" for name in sorted(complex_names)]
 
 
 def _condition_code(condition, printer):
