@@ -10,10 +10,11 @@ Three parts:
 - ladder: prove_zero(), a ladder of Maxima strategies, each under its own time limit.
 
 Semantics. Maxima is run with domain:complex and logexpand:false so that powers and logarithms
-keep SymPy's principal branches; radcan and logcontract, which silently pick branches
-(radcan(sqrt(x*y) - sqrt(x)*sqrt(y)) = 0), are only tried when every radicand and log argument is
-known to be positive. A symbol that SymPy does not know to be real is declared complex in Maxima
-(Maxima's default is real). Questions Maxima would ask ("Is x positive?") are turned into errors,
+keep SymPy's principal branches, and the prelude guards two rewrites of Maxima's simplifier that
+ignore them (abs(u)^(2/3) -> u^(2/3), log(1/u) -> -log(u)); radcan and logcontract, which silently
+pick branches (radcan(sqrt(x*y) - sqrt(x)*sqrt(y)) = 0), are only tried when every factor of every
+radicand and log argument is known to be positive. A symbol or generic function that SymPy does not
+know to be real is declared complex in Maxima (Maxima's default is real). Questions Maxima would ask ("Is x positive?") are turned into errors,
 so a request never waits for an answer.
 """
 
