@@ -15,9 +15,6 @@ claims:
   - id: 3.31-inverse-cube-scattering/s-root
     proves: maxima
     why: "sqrt((1 - x)^2 ...) = (1 - x) ... needs x < 1, a `where` SymPy cannot use (factor-real)"
-  - id: 3.31-inverse-cube-scattering/sigma-final
-    proves: maxima
-    why: "splitting ((k/2E)(1 - x)^2/(x(2 - x)) + k/2E)^(3/2) into powers needs x < 1 (factor-real)"
   - id: 3.31-inverse-cube-scattering/theta-integral
     proves: sympy
     why: "Maxima evaluates the integral but leaves i (log 4 - 2 log 2) s/r_m, which it does not reduce (logexpand is off)"
