@@ -103,7 +103,9 @@ claims:
     text: >-
       sigma(Theta) = s/sin Theta |ds/dTheta| = [sqrt(k/2E)(1 - x)/sqrt(x(2 - x))]/sin pi x * 2E (s^2 + k/2E)^(3/2)/(pi k)
       = [sqrt(k/2E)(1 - x)/sqrt(x(2 - x))]/sin pi x * 2E ((k/2E) 1/(x(2 - x)))^(3/2)/(pi k)
-    note: "Checked with s = s(x) of s-root in both; x < 1 as in s-root."
+    note: >-
+      Checked with s = s(x) of s-root in both; x < 1 as in s-root. Numeric: as for sigma-final, the power of a
+      sum with positive factors is split by neither backend (Maxima's factor-real is refused the radicand).
     where: ["x < 1"]
     given: {sx: "sqrt(k/(2*E))*(1 - x)/sqrt(x*(2 - x))"}
     lhs: "sx/sin(pi*x)*2*E*(sx**2 + k/(2*E))**(3/2)/(pi*k)"
@@ -141,8 +143,10 @@ claims:
     note: >-
       Checked as sigma(Theta) pi = printed coefficient of dx, with sigma(Theta) = s/sin Theta |ds/dTheta| =
       s(x)/sin(pi x) 2E (s(x)^2 + k/2E)^(3/2)/(pi k) (the lines that keep the 1/pi), s(x) from s-root; x < 1 as there.
-      Maxima proves it (factor-real) using x < 1. SymPy does not (unknown): it cannot use x < 1, so it does not split
-      (k/2E (1 - x)^2/(x(2 - x)) + k/2E)^(3/2) into powers of its positive factors.
+      Numeric: neither backend proves it. SymPy cannot use x < 1, so it does not split
+      (k/2E (1 - x)^2/(x(2 - x)) + k/2E)^(3/2) into powers of its positive factors; Maxima's factor-real did, but
+      through a domain: real rewrite of a square root of an odd power of the negative x - 2, which is unsound in
+      general, and that strategy is now refused such radicands.
     where: ["x < 1"]
     given:
       sx: "sqrt(k/(2*E))*(1 - x)/sqrt(x*(2 - x))"
