@@ -27,7 +27,7 @@ def _maxima(result):
 def fake_maxima(monkeypatch, tmp_path):
     """tests/fake_maxima.py in place of maxima; returns the file where it logs the pid of each start."""
     log = tmp_path / "starts.log"
-    monkeypatch.setattr(maxima, "BINARY", str(HERE / "fake_maxima.py"))
+    monkeypatch.setattr(maxima.process, "BINARY", str(HERE / "fake_maxima.py"))
     monkeypatch.setenv("FAKE_MAXIMA_LOG", str(log))
     return log
 
@@ -99,7 +99,7 @@ def test_zero_from_one_backend_and_a_nonzero_constant_from_the_other_is_a_confli
 
 
 def test_choosing_backends(monkeypatch):
-    monkeypatch.setattr(maxima, "BINARY", "no-such-maxima-binary")
+    monkeypatch.setattr(maxima.process, "BINARY", "no-such-maxima-binary")
     assert backends.choose("both") == ("sympy",) == backends.choose(None)
     assert backends.notice(("sympy",)) == "Maxima is not installed: the claims were checked with SymPy alone"
     with pytest.raises(backends.BackendUnavailable, match="Maxima backend is not installed"):

@@ -101,8 +101,8 @@ def load_problem(path):
     return build_problem(read_yaml(text, path), path)
 
 
-class BoundedLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # libyaml's parser when installed: 10x faster
-    """SafeLoader that refuses what would make validation or its messages unbounded: aliases that expand
+class _Bounded:
+    """A safe loader that refuses what would make validation or its messages unbounded: aliases that expand
     the document past MAX_SPEC_BYTES (a "billion laughs"), recursive aliases, nesting past MAX_YAML_DEPTH."""
 
     def get_single_node(self):
@@ -110,6 +110,15 @@ class BoundedLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # libyaml's
         if node is not None:
             _expanded_size(node, {}, set(), 0)
         return node
+
+
+class BoundedLoader(_Bounded, yaml.SafeLoader):
+    """On the pure-Python parser: the reference, which words the errors."""
+
+
+class FastBoundedLoader(_Bounded, getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """On libyaml's parser, ten times faster. What it refuses is read again by the reference parser, which
+    also accepts escapes libyaml does not (a lone surrogate)."""
 
 
 def _expanded_size(node, sizes, open_nodes, depth):
@@ -140,7 +149,10 @@ def read_yaml(text, path):
     if len(text) > MAX_SPEC_BYTES:
         raise SpecError(f"the file is larger than {MAX_SPEC_BYTES} bytes", file=path)
     try:
-        return yaml.load(text, Loader=BoundedLoader)
+        try:
+            return yaml.load(text, Loader=FastBoundedLoader)
+        except yaml.YAMLError:
+            return yaml.load(text, Loader=BoundedLoader)
     except SpecError as exc:
         raise exc.located(file=path)
     except RecursionError:
