@@ -15,7 +15,7 @@ from harness.backends.result import SymbolicResult
 from harness.language.errors import SpecError
 from harness.language.jet import to_jet
 from harness.language.kinds import Comparison
-from harness.language.verdicts import Outcome, Part, Verdict
+from harness.language.verdicts import Outcome, Part, Verdict, describe_counterexample, describe_point
 from harness.limits import StrategyTimeout, time_limit
 from harness.numeric import evaluation as numeric
 from harness.numeric import sampling
@@ -136,7 +136,7 @@ class Engine:
         if n_pairs > 1:
             example["component"] = result.info["component"]
         if families:
-            example["functions"] = [family.describe(self.table.functions[name], result.point, self.table)
+            example["functions"] = [family.describe(self.table.functions[name], result.point)
                                     for name, family in families.items()]
         return example
 
@@ -156,14 +156,13 @@ class Engine:
             return part
         if found.point is not None:
             part.counterexample = found.counterexample
-            shown = ", ".join(f"{k}={v}" for k, v in found.counterexample["point"].items())
-            sides = f"lhs = {found.counterexample['lhs']}, rhs = {found.counterexample['rhs']}"
+            shown = describe_counterexample(found.counterexample)
             if zero:
                 part.verdict = Verdict.CONFLICT
-                part.detail = f"{_by(zero)} reduces the difference to 0, but at {shown}: {sides}"
+                part.detail = f"{_by(zero)} reduces the difference to 0, but at {shown}"
             else:
                 part.verdict = Verdict.REFUTED
-                part.detail = f"counterexample at {shown}: {sides}"
+                part.detail = f"counterexample at {shown}"
         elif zero:
             part.verdict = Verdict.PROVED
             part.detail = f"{_by(zero)}; {found.valid} samples agree"
@@ -232,8 +231,8 @@ class Engine:
         found = sampling.search(probe, declarations, samples=self.settings.samples, seed_value=self.seed, shrink=False)
         part = Part(label, Verdict.INCONCLUSIVE, symbolic=symbolic_info, valid_samples=found.valid)
         if found.point is not None:  # one point where it is nonzero proves that it is not identically zero
-            shown = ", ".join(f"{s.name}={numeric.show(v)}" for s, v in found.point.items() if "." not in s.name)
-            witness = f"nonzero, e.g. {found.info['value']} at {shown or 'any point'}"
+            point = {s.name: numeric.show(v) for s, v in found.point.items() if "." not in s.name}
+            witness = f"nonzero, e.g. {found.info['value']} at {describe_point(point, empty='any point')}"
             if zero:
                 part.verdict = Verdict.CONFLICT
                 part.detail = f"{_by(zero)} reduces it to 0, but it is {witness}"

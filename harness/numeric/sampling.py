@@ -87,7 +87,7 @@ class FunctionFamily:
         body += coefficient("d", (-1.0, 1.0)) * sp.exp(sum(coefficient(f"g{i + 1}", (-0.5, 0.5)) * u[i] for i in range(n)))
         return cls(sp.Lambda(u, body), coeffs)
 
-    def describe(self, generic, point, table):
+    def describe(self, generic, point):
         """The concrete function at a sample point, for a counterexample.
 
         Coefficients that are not in the point did not matter (they dropped out): they show as 0.
