@@ -168,7 +168,7 @@ class Evaluator:
         for expr in self.exprs:
             try:
                 if expr.has(sp.Limit):  # evalf does not look inside a limit: substitute, take it, then evaluate
-                    value = _protect_limit_variables(expr).xreplace(subs).doit().evalf(dps)
+                    value = _take_limits(_protect_limit_variables(expr).xreplace(subs)).doit().evalf(dps)
                 elif expr.has(MatrixExpEntry):  # nor inside the matrix of an exponential
                     value = expr.xreplace(subs).evalf(dps)
                 else:
@@ -197,6 +197,18 @@ def exact(value):
     if isinstance(value, int):
         return sp.Integer(value)
     return sp.Float(mpmath.mpmathify(value), WORKING_DPS)
+
+
+def _take_limits(expr):
+    """Carry out each limit at a sample point: by continuity where its body is a polynomial in its variable
+    and the point is finite (exact from both sides, and cheap: a two-sided limit is two limits), else by
+    SymPy's limit."""
+    def take(limit):
+        body, variable, point, _ = limit.args
+        if point.is_finite and body.is_polynomial(variable):
+            return body.xreplace({variable: point})
+        return limit.doit()
+    return expr.replace(lambda e: isinstance(e, sp.Limit), take)
 
 
 def _protect_limit_variables(expr):
