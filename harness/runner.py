@@ -10,6 +10,7 @@ import dataclasses
 import multiprocessing
 import os
 import resource
+import threading
 import time
 import traceback
 from collections import deque
@@ -112,6 +113,20 @@ def run_claims(claims: list[Claim], settings: Settings, jobs: int = 1, on_done: 
         pool.stop(owned)
 
 
+def _fork_from_a_fresh_stack(process):
+    """Start the worker from a new thread, so that it inherits a shallow Python stack whatever the caller.
+
+    CPython 3.11 keeps frames in 16 kB chunks and unmaps a chunk as soon as the stack leaves it: a hot
+    loop whose depth straddles a chunk boundary pays an mmap and a munmap per call. Where the boundary
+    falls depends on the depth the worker was forked at, so under pytest's deep stack one claim ran five
+    times slower (its time in the kernel) than from the CLI. The forking thread becomes the child's main
+    thread, so the child's signals (the time limits) work as before.
+    """
+    starter = threading.Thread(target=process.start)
+    starter.start()
+    starter.join()
+
+
 @dataclasses.dataclass
 class _Running:
     index: int
@@ -148,7 +163,7 @@ class _Pool:
         receiver, sender = self.context.Pipe(duplex=False)
         self.slots.lend(slot)
         process = self.context.Process(target=_worker, args=(sender, claim, self.settings), daemon=True)
-        process.start()
+        _fork_from_a_fresh_stack(process)
         sender.close()
         self.running[receiver] = _Running(index, claim, process, time.perf_counter(), slot)
 

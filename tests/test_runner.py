@@ -66,13 +66,18 @@ def test_the_same_seed_gives_the_same_verdicts(tmp_path):
     assert any(example for _, _, example, _ in runs[0]), "the comparison must include counterexamples"
 
 
-def test_a_time_limit_holds_even_when_python_swallows_the_alarm():
+def test_a_time_limit_holds_even_when_python_swallows_the_alarm(monkeypatch):
     """An alarm raised inside a gc callback (hypothesis installs one) is ignored by Python: the limit
     must fire again, or a strategy would run on unbounded until the claim's timeout."""
     import gc
+    import sys
     import time
 
     from harness import limits as symbolic
+
+    # gc.collect() also runs finalizers, where an alarm is dropped to sys.unraisablehook; pytest's hook
+    # is Python code a repeated alarm can land in, which pytest then reports as a failure of its own.
+    monkeypatch.setattr(sys, "unraisablehook", lambda unraisable: None)
 
     def callback(phase, info):  # every exception raised while it runs is printed and dropped
         sum(range(200))
