@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
 import fnmatch
 import json
+import sqlite3
 import sys
 import tempfile
 import time
@@ -21,7 +23,16 @@ from harness.language.errors import SpecError, printable
 from harness.language.kinds import all_kinds
 from harness.language.spec import load_library
 from harness.language.verdicts import expectation
-from harness.settings import BACKEND_CHOICES, DEFAULT_BACKEND, DEFAULT_JOBS, DEFAULTS, Settings, backend_title
+from harness.settings import (
+    BACKEND_CHOICES,
+    CACHE_DIRECTORY,
+    CACHE_DIRECTORY_ENV,
+    DEFAULT_BACKEND,
+    DEFAULT_JOBS,
+    DEFAULTS,
+    Settings,
+    backend_title,
+)
 
 # The engine, the backends and the reports are imported by the commands that use them, so that
 # `lint` loads the language layer only.
@@ -92,6 +103,11 @@ def _writable(path, option, folder=False):
                                  param_hint=option) from None
 
 
+_cache_dir_option = click.option(
+    "--cache-dir", type=click.Path(file_okay=False), envvar=CACHE_DIRECTORY_ENV, show_envvar=True,
+    help=f"The verdict cache's folder (default: {CACHE_DIRECTORY} at the project root).")
+
+
 @click.group(cls=_Main)
 @click.version_option(package_name="claimcheck")
 def main():
@@ -111,7 +127,9 @@ def main():
 @click.option("--kind", type=click.Choice(sorted(all_kinds())), help="Only claims of this kind.")
 @click.option("--backend", type=click.Choice(BACKEND_CHOICES), default=DEFAULT_BACKEND, show_default=True,
               help="The computer algebra: SymPy, Maxima, or both (both: every installed one).")
-def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pattern, kind, backend):
+@_cache_dir_option
+@click.option("--no-cache", is_flag=True, help="Check every claim again; neither read nor write the cache.")
+def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pattern, kind, backend, cache_dir, no_cache):
     """Check the claims under PATHS (default: problems/)."""
     from harness import backends
     from harness.report import json_report as reports
@@ -134,9 +152,10 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
     with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                   TextColumn("{task.fields[last]}", markup=False), console=err, transient=True) as progress:
         task = progress.add_task("checking", total=len(claims), last="")
-        results = run_claims(claims, settings, jobs,
-                             on_done=lambda r: progress.update(task, advance=1,
-                                                               last=printable(f"{r['id']}: {r['verdict']}", keep="")))
+        with _opened_cache(cache_dir, no_cache) as cache:
+            results = run_claims(claims, settings, jobs, cache=cache,
+                                 on_done=lambda r: progress.update(task, advance=1,
+                                                                   last=printable(f"{r['id']}: {r['verdict']}", keep="")))
     seconds = time.perf_counter() - start
     unchecked = sum(len(p.unchecked) for p in problems)
     report = reports.json_report(results, settings=settings, seconds=seconds, unchecked=unchecked, notice=notice)
@@ -149,6 +168,47 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
         err.print(Text(printable(f"HTML report: {write_html(html_dir, report)}", keep="")), soft_wrap=True)
     _print_summary(results, report["summary"], seconds, notice)
     sys.exit(0 if report["summary"]["mismatches"] == 0 else 1)
+
+
+@contextlib.contextmanager
+def _opened_cache(cache_dir, no_cache):
+    """The verdict cache of a run, or None with --no-cache."""
+    if no_cache:
+        yield None
+        return
+    from harness.cache import ResultCache
+    folder = _cache_folder(cache_dir)
+    try:
+        cache = ResultCache(folder)
+    except (OSError, sqlite3.Error) as exc:
+        raise click.BadParameter(printable(f"cannot use the cache in {str(folder)!r}: {exc}", keep=""),
+                                 param_hint="--cache-dir") from None
+    try:
+        yield cache
+    finally:
+        cache.close()
+
+
+def _cache_folder(cache_dir):
+    from harness.cache import default_directory
+    return Path(cache_dir) if cache_dir else default_directory()
+
+
+@main.group()
+def cache():
+    """The verdict cache, which lets a rerun check only the claims that changed."""
+
+
+@cache.command("clear")
+@_cache_dir_option
+def cache_clear(cache_dir):
+    """Forget every cached result."""
+    from harness.cache import DATABASE_NAME
+    if not (_cache_folder(cache_dir) / DATABASE_NAME).exists():
+        out.print(Text(printable(f"no verdict cache in {_cache_folder(cache_dir)}", keep="")), soft_wrap=True)
+        return
+    with _opened_cache(cache_dir, no_cache=False) as store:
+        out.print(Text(printable(f"cleared {store.clear()} result(s) from {store.directory}", keep="")), soft_wrap=True)
 
 
 def _nothing_selected(problems, pattern, kind):
@@ -182,6 +242,9 @@ def _print_summary(results, totals, seconds, notice=None):
                                                "ok", "mismatches")))
     out.print(counts)
     out.print(f"errata confirmed: {totals['errata_confirmed']}")
+    reused = sum(1 for r in results if r.get("cached"))
+    if reused:
+        out.print(f"{reused} of the {len(results)} results are from the verdict cache (--no-cache checks all again)")
     rates = totals.get("proof_rates")
     if rates and rates["claims"]:
         shown = [printable(f"{backend_title(name)} alone {n}", keep="") for name, n in rates["alone"].items()]

@@ -22,12 +22,20 @@ is collected or run.
 
 from __future__ import annotations
 
+import os
 from collections import Counter
 from pathlib import Path
 
 import pytest
 
-from harness.settings import BACKEND_CHOICES, DEFAULT_BACKEND, DEFAULTS, Settings
+from harness.settings import (
+    BACKEND_CHOICES,
+    CACHE_DIRECTORY,
+    CACHE_DIRECTORY_ENV,
+    DEFAULT_BACKEND,
+    DEFAULTS,
+    Settings,
+)
 
 SUFFIXES = (".yaml", ".yml")
 
@@ -42,12 +50,17 @@ def pytest_addoption(parser):
                     help=f"seconds per claim (default {DEFAULTS.timeout:g}); a claim that runs over is inconclusive")
     group.addoption("--claim-backend", choices=BACKEND_CHOICES, default=DEFAULT_BACKEND,
                     help=f"the computer algebra (default {DEFAULT_BACKEND}: every installed backend)")
+    group.addoption("--claim-cache-dir", metavar="DIR", default=os.environ.get(CACHE_DIRECTORY_ENV),
+                    help=f"the verdict cache's folder (default: ${CACHE_DIRECTORY_ENV}, else {CACHE_DIRECTORY} in the rootdir)")
+    group.addoption("--claim-no-cache", action="store_true",
+                    help="check every claim again; neither read nor write the verdict cache")
     parser.addini("claimcheck_paths", type="paths", default=[],
                   help="folders whose YAML specs are collected as claims, relative to the configuration file "
                        "(default none: only spec files named on the command line)")
 
 
 _SLOTS, _BACKENDS, _FOLDERS = pytest.StashKey[object](), pytest.StashKey[tuple](), pytest.StashKey[list]()
+_CACHE = pytest.StashKey[object]()
 
 
 def pytest_configure(config):
@@ -78,10 +91,22 @@ def _slots(config, settings):
     return config.stash[_SLOTS]
 
 
+def _cache(config):
+    """The session's verdict cache (one connection per xdist worker: SQLite lets them share it), or None."""
+    if config.getoption("claim_no_cache"):
+        return None
+    if _CACHE not in config.stash:
+        from harness.cache import ResultCache
+        folder = config.getoption("claim_cache_dir") or config.rootpath / CACHE_DIRECTORY
+        config.stash[_CACHE] = ResultCache(Path(folder))
+    return config.stash[_CACHE]
+
+
 def pytest_unconfigure(config):
-    slots = config.stash.get(_SLOTS, None)
-    if slots is not None:
-        slots.close()
+    for key in (_SLOTS, _CACHE):
+        held = config.stash.get(key, None)
+        if held is not None:
+            held.close()
 
 
 def _explicit_paths(config):
@@ -165,12 +190,13 @@ class ClaimItem(pytest.Item):
         option = self.config.getoption
         settings = Settings(samples=option("claim_samples"), seed=option("claim_seed"),
                             timeout=option("claim_timeout"), backends=_backends(self.config))
-        (result,) = run_claims([self.claim], settings, jobs=1, slots=_slots(self.config, settings))
+        (result,) = run_claims([self.claim], settings, jobs=1, slots=_slots(self.config, settings),
+                               cache=_cache(self.config))
         self.result = result
         self.user_properties.extend([("claim", result["id"]), ("kind", result["kind"]),
                                      ("verdict", result["verdict"]), ("ok", str(result["ok"]).lower()),
                                      ("samples", settings.samples), ("seed", settings.seed),
-                                     ("timeout", settings.timeout)])
+                                     ("timeout", settings.timeout), ("cached", str(result["cached"]).lower())])
         if not result["ok"]:
             raise ClaimMismatch(result)
 

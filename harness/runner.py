@@ -18,6 +18,7 @@ from multiprocessing.connection import wait
 from typing import Any, Callable
 
 from harness.backends import WorkerSlots, resolve
+from harness.cache import ResultCache, claim_key, run_context, worth_keeping
 from harness.engine import Engine
 from harness.language.errors import SpecError
 from harness.language.jet import evaluate_all
@@ -53,18 +54,14 @@ def check_claim(claim: Claim, settings: Settings) -> Outcome:
 def record(claim: Claim, outcome: Outcome, seconds: float, backends: tuple[str, ...] | None = ()) -> dict:
     """One claim's entry in the JSON report."""
     return {
-        "id": claim.global_id,
-        "file": claim.file,
+        **_file_fields(claim),
         "kind": claim.kind,
         "expect": claim.expect,
         "verdict": str(outcome.verdict),
         "ok": is_ok(claim.expect, outcome.verdict),
-        "source": claim.problem.source,
-        "title": claim.problem.title,
         "text": claim.text,
         "note": claim.note,
         "erratum": claim.erratum,
-        "corrects": f"{claim.problem.stem}/{claim.corrects}" if claim.corrects else None,
         "steps": _cut_texts([p.as_dict() for p in outcome.parts]) if outcome.parts else None,
         "failing_step": outcome.failing_part,
         "proved_alone": outcome.proved_alone(backends),
@@ -72,7 +69,19 @@ def record(claim: Claim, outcome: Outcome, seconds: float, backends: tuple[str, 
         "detail": _cut_texts(outcome.detail),
         "seconds": round(seconds, 3),
         "math": claim_math(claim),
+        "cached": False,
     }
+
+
+def _file_fields(claim: Claim) -> dict:
+    """The fields of a record that come from where the claim is, not from what it says: the verdict
+    cache's key does not cover them, so a cached record takes them from the claim at hand."""
+    return {"id": claim.global_id, "file": claim.file, "source": claim.problem.source, "title": claim.problem.title,
+            "corrects": f"{claim.problem.stem}/{claim.corrects}" if claim.corrects else None}
+
+
+def _reused(stored: dict, claim: Claim) -> dict:
+    return {**stored, **_file_fields(claim), "cached": True}
 
 
 def _cut_texts(value):
@@ -98,19 +107,49 @@ def _worker(connection, claim, settings):
 
 
 def run_claims(claims: list[Claim], settings: Settings, jobs: int = 1, on_done: Callable[[dict], Any] | None = None,
-               slots: WorkerSlots | None = None) -> list[dict]:
+               slots: WorkerSlots | None = None, cache: ResultCache | None = None) -> list[dict]:
     """Results in the order of `claims`. on_done(result) is called as each claim finishes.
 
     slots: backend processes kept by the caller across calls (at least `jobs` of them); by default
-    the run starts its own and stops them at the end.
+    the run starts its own and stops them at the end. cache: results are reused from it and kept in it.
     """
     settings = resolve(settings)
-    owned = slots is None
-    pool = _Pool(settings, max(1, jobs), WorkerSlots(settings.backends, max(1, jobs)) if owned else slots, on_done)
-    try:
-        return pool.run(claims)
-    finally:
-        pool.stop(owned)
+    results = _Results(claims, settings, cache, on_done)
+    to_check = [(i, c) for i, c in enumerate(claims) if results.items[i] is None]
+    if to_check:
+        owned = slots is None
+        pool = _Pool(settings, max(1, jobs), WorkerSlots(settings.backends, max(1, jobs)) if owned else slots, results)
+        try:
+            pool.run(to_check)
+        finally:
+            pool.stop(owned)
+    done = [r for r in results.items if r is not None]
+    assert len(done) == len(claims), "the pool returns when every claim has its result"
+    return done
+
+
+class _Results:
+    """The results of a run, in the order of its claims: those the cache has at once, the others as they end."""
+
+    def __init__(self, claims, settings, cache, on_done):
+        self.cache, self.on_done = cache, on_done
+        self.items: list[dict | None] = [None] * len(claims)
+        self.keys: list[str | None] = [None] * len(claims)
+        if cache is not None:
+            context = run_context(settings)
+            for index, claim in enumerate(claims):
+                self.keys[index] = claim_key(claim, context)
+                stored = cache.get(self.keys[index])
+                if stored is not None:
+                    self.add(index, _reused(stored, claim), clean=False)
+
+    def add(self, index, result, clean):
+        """clean: the worker ended by itself, so the result may be kept."""
+        self.items[index] = result
+        if clean and self.cache is not None and worth_keeping(result):
+            self.cache.put(self.keys[index], result)
+        if self.on_done:
+            self.on_done(result)
 
 
 def _fork_from_a_fresh_stack(process):
@@ -139,16 +178,15 @@ class _Running:
 class _Pool:
     """At most `jobs` forked workers, each lent the backend processes of its slot."""
 
-    def __init__(self, settings, jobs, slots, on_done):
-        self.settings, self.slots, self.on_done = settings, slots, on_done
+    def __init__(self, settings, jobs, slots, results):
+        self.settings, self.slots, self.results = settings, slots, results
         self.context = multiprocessing.get_context("fork")
         self.free_slots = list(range(jobs))
         self.running = {}  # connection -> _Running
-        self.results = []
 
     def run(self, claims):
-        pending = deque(enumerate(claims))
-        self.results = [None] * len(claims)
+        """claims: (index of the result, claim) pairs."""
+        pending = deque(claims)
         while pending or self.running:
             while pending and self.free_slots:
                 self.start(*pending.popleft())
@@ -156,7 +194,6 @@ class _Pool:
             for connection in wait(list(self.running), timeout=max(0.0, deadline - time.perf_counter())):
                 self.collect(connection)
             self.stop_overdue()
-        return self.results
 
     def start(self, index, claim):
         slot = self.free_slots.pop()
@@ -195,9 +232,7 @@ class _Pool:
     def finish(self, r, result, clean):
         self.slots.returned(r.slot, clean)
         self.free_slots.append(r.slot)
-        self.results[r.index] = result
-        if self.on_done:
-            self.on_done(result)
+        self.results.add(r.index, result, clean)
 
     def stop(self, owned):
         """Kill what still runs (an interrupted run); close the slots if the run started them."""

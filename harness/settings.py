@@ -34,5 +34,7 @@ class Settings:
 
 
 DEFAULTS = Settings()
+CACHE_DIRECTORY = ".claimcheck_cache"      # the verdict cache, at the project root (as pytest keeps .pytest_cache)
+CACHE_DIRECTORY_ENV = "CLAIMCHECK_CACHE_DIR"  # names another folder, for the CLI and the pytest plugin
 DEFAULT_JOBS = 1
 DEFAULT_BACKEND = "both"

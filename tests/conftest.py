@@ -3,6 +3,7 @@ the harness must reach (`test:`), run through the real loader and runner."""
 
 from pathlib import Path
 
+import pytest
 import yaml
 
 from harness.language.spec import build_problem
@@ -15,3 +16,10 @@ def load_case_file(path):
     document = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
     expectations = {raw["id"]: raw.pop("test") for raw in document["claims"]}
     return build_problem(document, path), expectations
+
+
+@pytest.fixture(autouse=True)
+def cold_verdict_cache(tmp_path_factory, monkeypatch):
+    """Every test starts with an empty verdict cache of its own (the CLI and its subprocesses read
+    CLAIMCHECK_CACHE_DIR), so that no test passes on a verdict another run left behind."""
+    monkeypatch.setenv("CLAIMCHECK_CACHE_DIR", str(tmp_path_factory.mktemp("verdict-cache")))

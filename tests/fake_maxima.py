@@ -5,7 +5,9 @@ It runs the real maxima and passes everything through, except that a request nam
   v_crash_maxima   makes it exit at once (a crash),
   v_hang_maxima    makes it stop answering (a hang),
   v_garbage_maxima makes it print garbage in place of Maxima's answers from then on.
-With FAKE_MAXIMA_LOG set, it appends its pid to that file when it starts (to count processes).
+With FAKE_MAXIMA_LOG set, it appends its pid to that file when it starts a session (to count the
+processes that serve claims; `maxima --version`, which a run asks once for its report and cache key,
+is not one).
 """
 
 import os
@@ -16,7 +18,7 @@ import sys
 import threading
 import time
 
-if os.environ.get("FAKE_MAXIMA_LOG"):
+if os.environ.get("FAKE_MAXIMA_LOG") and "--version" not in sys.argv[1:]:
     with open(os.environ["FAKE_MAXIMA_LOG"], "a") as log:
         log.write(f"{os.getpid()}\n")
 

@@ -18,7 +18,7 @@ LAYERS = [
     ("harness.language",),
     ("harness.numeric", "checks"),
     ("harness.backends",),
-    ("harness.engine",),
+    ("harness.engine", "harness.cache"),
     ("harness.report",),
     ("harness.runner",),
     ("harness.cli", "harness.pytest_plugin"),
@@ -122,7 +122,7 @@ def test_lint_imports_neither_hypothesis_nor_the_backends_nor_maxima(tmp_path):
     assert json.loads(out.stdout.strip().splitlines()[-1]) == []
 
 
-TYPED = ["harness/settings.py", "harness/engine.py", "harness/runner.py", "harness/language/verdicts.py",
+TYPED = ["harness/settings.py", "harness/engine.py", "harness/runner.py", "harness/cache.py", "harness/language/verdicts.py",
          "harness/language/kinds.py", "harness/backends/"]
 
 

@@ -193,3 +193,21 @@ def test_one_maxima_serves_the_whole_session(project, tmp_path):
                              "problems"], capture_output=True, text=True, cwd=project, timeout=600,
                             env={**env, "CLAIMCHECK_MAXIMA": "no-such-maxima"})
     assert result.returncode == 4 and "the Maxima backend is not installed" in result.stdout + result.stderr
+
+
+def test_a_second_session_takes_its_verdicts_from_the_cache(project, tmp_path):
+    import xml.etree.ElementTree as ET
+
+    def session(name, *args):
+        code, output = pytest_run(project, "problems", f"--junitxml={tmp_path / name}", *args)
+        assert "2 failed, 3 passed" in output, output
+        cases = ET.parse(tmp_path / name).getroot().iter("testcase")
+        return {case.get("name"): {p.get("name"): p.get("value") for p in case.iter("property")} for case in cases}
+
+    store = ("--claim-cache-dir", str(tmp_path / "verdicts"))
+    cold, warm, uncached = session("cold.xml", *store), session("warm.xml", *store), \
+        session("uncached.xml", *store, "--claim-no-cache")
+    assert {p["cached"] for p in cold.values()} == {"false"} and {p["cached"] for p in warm.values()} == {"true"}
+    assert {p["cached"] for p in uncached.values()} == {"false"}
+    drop = lambda props: {k: v for k, v in props.items() if k != "cached"}
+    assert {n: drop(p) for n, p in warm.items()} == {n: drop(p) for n, p in cold.items()}

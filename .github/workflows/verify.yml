@@ -39,6 +39,16 @@ jobs:
       - name: Test the harness
         run: python -m pytest -n 2 --junitxml=reports/junit-harness.xml
 
+      # The verdict cache: a run saves it under a key of its own commit, and the next run restores the newest one
+      # made by the same harness (claimcheck's own key then reuses only the claims that did not change). Any change
+      # to the harness, the kinds or the dependencies starts cold.
+      - name: Restore the verdict cache
+        uses: actions/cache@v4
+        with:
+          path: .claimcheck_cache
+          key: claimcheck-${{ runner.os }}-${{ hashFiles('harness/**', 'checks/**', 'pyproject.toml') }}-${{ github.sha }}
+          restore-keys: claimcheck-${{ runner.os }}-${{ hashFiles('harness/**', 'checks/**', 'pyproject.toml') }}-
+
       - name: Check the library
         id: library
         run: >-

@@ -11,10 +11,12 @@ which waits without computing is cut too).
 from __future__ import annotations
 
 import dataclasses
+import platform
 import time
 from dataclasses import dataclass
 from typing import Callable
 
+from harness import __version__
 from harness.backends import maxima, sympy_ladder
 from harness.backends.result import SymbolicResult
 from harness.settings import BACKEND_CHOICES, BACKEND_NAMES, BACKEND_TITLES, Settings
@@ -75,6 +77,18 @@ def notice(chosen: tuple[str, ...]) -> str | None:
         return (f"{', '.join(missing)} is not installed: the claims were checked with "
                 f"{BACKENDS[chosen[0]].title} alone")
     return None
+
+
+def versions(chosen: tuple[str, ...] | None = ()) -> dict:
+    """The versions a run's verdicts depend on: the reports show them, the verdict cache keys by them."""
+    import hypothesis
+    import mpmath
+    found = {"claimcheck": __version__, "sympy": sympy_ladder.sp.__version__, "mpmath": mpmath.__version__,
+             "hypothesis": hypothesis.__version__, "python": platform.python_version()}
+    for name in chosen or ():
+        if name != "sympy":
+            found[name] = BACKENDS[name].version()
+    return found
 
 
 def prove_group(backend: Backend, differences: list, where: list, *, budget: float, per_strategy: float,

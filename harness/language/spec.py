@@ -14,6 +14,7 @@ from harness.language.schema import validate_claim, validate_problem
 from harness.language.symbols import Declaration, SymbolTable
 
 MAX_SPEC_BYTES = 1_000_000  # bytes of a spec file, and characters of its YAML with the aliases expanded
+DECLARATIONS = ("symbols", "coordinates", "canonical", "new_canonical")  # a file's fields its claims use
 MAX_YAML_DEPTH = 40         # nesting of YAML collections (the library needs 6)
 
 
@@ -27,6 +28,7 @@ class Problem:
     new_canonical: tuple | None
     claims: list = field(default_factory=list)
     unchecked: list = field(default_factory=list)
+    declared: dict = field(default_factory=dict)  # the DECLARATIONS as written: what a claim may depend on
 
     @property
     def stem(self):
@@ -171,7 +173,8 @@ def build_problem(document, path):
     table = SymbolTable.build(document.get("symbols"), document.get("coordinates"), file=path)
     problem = Problem(path, document["source"], document.get("title", ""), table,
                       _canonical(document, "canonical", table, path), _canonical(document, "new_canonical", table, path),
-                      unchecked=document.get("unchecked", []))
+                      unchecked=document.get("unchecked", []),
+                      declared={name: document.get(name) for name in DECLARATIONS})
     seen = set()
     for index, raw in enumerate(document["claims"]):
         claim = _load_claim(problem, raw, index)

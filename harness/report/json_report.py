@@ -4,17 +4,12 @@ from __future__ import annotations
 
 import json
 import os
-import platform
-import re
 import tempfile
 import xml.etree.ElementTree as ET
 from collections import Counter
 from pathlib import Path
 
-import hypothesis
 import jsonschema
-import mpmath
-import sympy
 
 from harness import __version__, backends
 from harness.language.errors import printable
@@ -40,21 +35,13 @@ def proof_rates(results):
             "together": sum(1 for r in counted if r["verdict"] == str(Verdict.PROVED))}
 
 
-def versions(chosen=()):
-    found = {"claimcheck": __version__, "sympy": sympy.__version__, "mpmath": mpmath.__version__,
-             "hypothesis": hypothesis.__version__, "python": platform.python_version()}
-    if "maxima" in chosen:
-        found["maxima"] = backends.BACKENDS["maxima"].version()
-    return found
-
-
 def json_report(results, *, settings, seconds, unchecked=0, notice=None):
     settings = backends.resolve(settings)
     return {
         "version": __version__,
         "run": {"seed": settings.seed, "samples": settings.samples, "timeout": settings.timeout,
                 "backends": list(settings.backends or ()), "notice": notice,
-                "seconds": round(seconds, 2), "versions": versions(settings.backends), "unchecked_statements": unchecked},
+                "seconds": round(seconds, 2), "versions": backends.versions(settings.backends), "unchecked_statements": unchecked},
         "claims": results,
         "summary": summary(results),
     }
@@ -151,7 +138,7 @@ _CLAIM = {"type": "object", "required": ["id", "file", "kind", "expect", "verdic
               "failing_step": {"type": ["integer", "null"], "minimum": 0, "maximum": 10 ** 15},
               "proved_alone": {"type": ["object", "null"], "additionalProperties": {"type": "boolean"}},
               "counterexample": _EXAMPLE, "detail": _TEXT, "seconds": _SECONDS,
-              "math": {"type": ["array", "null"], "items": _MATH}}}
+              "math": {"type": ["array", "null"], "items": _MATH}, "cached": {"type": "boolean"}}}
 _RUN = {"type": "object", "required": ["seed", "samples", "timeout", "seconds"], "properties": {
     "seed": _SCALAR, "samples": _SCALAR, "timeout": _SCALAR, "seconds": _SECONDS, "notice": _OPTIONAL_TEXT,
     "backends": {"type": "array", "items": _TEXT}, "unchecked_statements": _SCALAR,

@@ -180,7 +180,9 @@ class MaximaPrinter(Printer):
     # arithmetic -------------------------------------------------------------------------
 
     def _print_Add(self, expr):
-        terms = list(expr.as_ordered_terms())
+        # In SymPy's own order: as_ordered_terms() evaluates every constant term to a complex number,
+        # which for a number-valued integral is a quadrature (seconds each) outside any budget.
+        terms = list(expr.args)
         return " + ".join(self._wrap(t) for t in terms)
 
     def _print_Mul(self, expr):
