@@ -16,29 +16,44 @@ def claimcheck(*args, cwd=ROOT, timeout=600):
                           timeout=timeout, cwd=cwd)
 
 
-def test_run_exits_0_on_the_library_and_writes_reports(tmp_path):
+# A fixed sample of the library with a claim of every kind, and errata: the whole library is checked by
+# the CI's own step (.ci/run and the workflow), not a second time here.
+SAMPLE = ["ch01/1.11-rolling-disk.yaml", "ch01/1.12-escape-velocity.yaml", "ch01/1.17-beta-decay-recoil.yaml",
+          "ch01/1.6-velocity-towards-moving-point.yaml", "ch04/4.14-permutation-symbol.yaml",
+          "ch09/9.31-oscillator-constant.yaml", "ch09/9.6-log-transformation.yaml", "ch09/hw10-jacobi-identity.yaml"]
+
+
+def test_the_library_holds_a_claim_of_every_kind_and_the_sample_too():
+    from harness.language.kinds import all_kinds
+    from harness.language.spec import load_library
+    problems, errors = load_library(["problems"])
+    assert not errors
+    assert {c.kind for p in problems for c in p.claims} == set(all_kinds())
+    sample, _ = load_library([f"problems/goldstein/{name}" for name in SAMPLE])
+    assert {c.kind for p in sample for c in p.claims} == set(all_kinds())
+    assert any(not c.expect for p in sample for c in p.claims), "the sample holds errata"
+
+
+def test_run_exits_0_on_a_sample_of_the_library_and_writes_reports(tmp_path):
     # A generous wall-clock timeout: the symbolic limits are CPU time, but a loaded CI machine slows sampling.
-    result = claimcheck("run", "--json", str(tmp_path / "r.json"), "--junit", str(tmp_path / "r.xml"), "--jobs", "2",
-                        "--timeout", "150", timeout=3600)
+    result = claimcheck("run", *(f"problems/goldstein/{name}" for name in SAMPLE), "--json", str(tmp_path / "r.json"),
+                        "--junit", str(tmp_path / "r.xml"), "--jobs", "2", "--timeout", "150", timeout=3600)
     assert result.returncode == 0, result.stdout + result.stderr
     report = json.loads((tmp_path / "r.json").read_text())
     assert set(report) >= {"version", "claims", "summary"}
     summary = report["summary"]
-    assert summary["total"] == len(report["claims"]) > 0 and summary["mismatches"] == 0
-    assert summary["ok"] == summary["total"]
+    assert summary["total"] == len(report["claims"]) == 50 and summary["mismatches"] == 0
+    assert summary["ok"] == summary["total"] and summary["errata_confirmed"] == 3
     for claim in report["claims"]:
         assert set(claim) >= {"id", "file", "kind", "expect", "verdict", "ok", "source", "text", "steps",
-                              "counterexample", "detail", "seconds"}
-    kinds = {c["kind"] for c in report["claims"]}
-    from harness.language.kinds import all_kinds
-    assert kinds == set(all_kinds()), "problems/ must hold a claim of every kind"
+                              "counterexample", "detail", "seconds", "cached"}
     suites = ET.parse(tmp_path / "r.xml").getroot()
     assert int(suites.get("tests")) == summary["total"] and suites.get("failures") == "0"
-    # the proof rate of each backend alone and of the backends together, over the whole library
+    # the proof rate of each backend alone and of the backends together
     from harness.backends import maxima
     assert report["run"]["backends"] == (["sympy", "maxima"] if maxima.available() else ["sympy"])
     rates = summary["proof_rates"]
-    assert rates["claims"] > 400 and set(rates["alone"]) == set(report["run"]["backends"])
+    assert rates["claims"] > 30 and set(rates["alone"]) == set(report["run"]["backends"])
     assert all(n <= rates["together"] <= rates["claims"] for n in rates["alone"].values())
     assert "proved, of the" in result.stdout and "SymPy alone" in result.stdout
 
