@@ -14,7 +14,9 @@ from harness.language.schema import validate_claim, validate_problem
 from harness.language.symbols import Declaration, SymbolTable
 
 MAX_SPEC_BYTES = 1_000_000  # bytes of a spec file, and characters of its YAML with the aliases expanded
-DECLARATIONS = ("symbols", "coordinates", "canonical", "new_canonical")  # a file's fields its claims use
+# The top-level fields of a file that no claim's verdict reads: where it is from, its claims, what it leaves
+# unchecked. Every other field (symbols, coordinates, canonical, ... and any added later) is a declaration.
+NOT_DECLARATIONS = ("source", "title", "claims", "unchecked")
 MAX_YAML_DEPTH = 40         # nesting of YAML collections (the library needs 6)
 
 
@@ -28,7 +30,7 @@ class Problem:
     new_canonical: tuple | None
     claims: list = field(default_factory=list)
     unchecked: list = field(default_factory=list)
-    declared: dict = field(default_factory=dict)  # the DECLARATIONS as written: what a claim may depend on
+    declared: dict = field(default_factory=dict)  # the declarations as written: what a claim may depend on
 
     @property
     def stem(self):
@@ -174,7 +176,7 @@ def build_problem(document, path):
     problem = Problem(path, document["source"], document.get("title", ""), table,
                       _canonical(document, "canonical", table, path), _canonical(document, "new_canonical", table, path),
                       unchecked=document.get("unchecked", []),
-                      declared={name: document.get(name) for name in DECLARATIONS})
+                      declared={k: v for k, v in document.items() if k not in NOT_DECLARATIONS})
     seen = set()
     for index, raw in enumerate(document["claims"]):
         claim = _load_claim(problem, raw, index)
