@@ -7,12 +7,16 @@ In one run on one machine (ratios, not absolute times, are the result: these mac
   (b) warm: the same command again, every claim in the cache;
   (c) edited: one file edited (a symbol declared that no claim uses: every claim of that file has a new
       key, no claim of another file has), then the same command.
+  (d) naive: on a seeded sample of the library's identity and derivation claims that hold, the baseline a
+      user would write, SymPy's simplify(lhs - rhs) == 0 for every pair the kind compares (no sampling, no
+      second CAS), one forked process per claim with the same timeout; against claimcheck on the same
+      claims, one job, no cache.
 It prints each wall time, the claims checked (not taken from the cache) and the ratios to the cold run,
 and exits 1 if the reports of (a) and (b) differ in anything but timings and the cache flag, or if (c)
-checked any claim outside the edited file.
+checked any claim outside the edited file. --naive-only runs (d) alone.
 
-Issue 11's other figures (the cold run against an older commit, the naive simplify baseline, the median
-refutation time) are not measured here yet.
+Issue 11's other figures (the cold run against an older commit, the median refutation time) are not
+measured here yet.
 """
 
 from __future__ import annotations
@@ -59,11 +63,98 @@ def edit_one_file(library):
     return path
 
 
+class CapturingEngine:
+    """Stands in for the engine: records the pairs a kind compares, decides nothing."""
+
+    def __init__(self):
+        self.pairs = []
+
+    def compare(self, comparisons, what="part"):
+        from harness.language.verdicts import Outcome, Verdict
+        self.pairs.extend(pair for c in comparisons for pair in c.pairs)
+        return Outcome(Verdict.INCONCLUSIVE, "captured")
+
+    def jet(self, expr):
+        return expr
+
+
+def naive_proves(claim):
+    """The baseline: simplify(lhs - rhs) == 0 for every pair of the claim (in the calling process)."""
+    import dataclasses
+
+    import sympy as sp
+
+    from harness.language.jet import evaluate_all
+    from harness.language.kinds import all_kinds
+    claim = dataclasses.replace(claim, fields=evaluate_all(claim.fields), where=evaluate_all(claim.where))
+    engine = CapturingEngine()
+    all_kinds()[claim.kind].check(claim, engine)
+    return all(sp.simplify(lhs - rhs) == 0 for lhs, rhs in engine.pairs)
+
+
+def _naive_worker(connection, claim):
+    try:
+        connection.send(naive_proves(claim))
+    except Exception:  # the baseline failing on a claim proves nothing
+        connection.send(False)
+
+
+def naive_run(claims, timeout):
+    """(wall seconds, claims proved) of the baseline, a forked process per claim, cut at the timeout."""
+    import multiprocessing
+    context = multiprocessing.get_context("fork")
+    proved, start = 0, time.perf_counter()
+    for claim in claims:
+        receiver, sender = context.Pipe(duplex=False)
+        process = context.Process(target=_naive_worker, args=(sender, claim), daemon=True)
+        process.start()
+        sender.close()
+        if receiver.poll(timeout):
+            try:
+                proved += bool(receiver.recv())
+            except EOFError:
+                pass
+        process.kill()
+        process.join()
+    return time.perf_counter() - start, proved
+
+
+def naive_comparison(library, size, timeout):
+    """Part (d): claimcheck against the baseline on the same seeded sample of claims."""
+    import random
+
+    from harness.language.spec import load_library
+    from harness.runner import run_claims
+    from harness.settings import Settings
+    problems, errors = load_library([library])
+    if errors:
+        sys.exit(f"the library has spec errors: {errors[0]}")
+    pool = [c for p in problems for c in p.claims if c.kind in ("identity", "derivation") and c.expect]
+    sample = random.Random(0).sample(pool, min(size, len(pool)))
+    naive_s, naive_proved = naive_run(sample, timeout)
+    start = time.perf_counter()
+    results = run_claims(sample, Settings(timeout=timeout), jobs=1)
+    ours_s = time.perf_counter() - start
+    ours_proved = sum(r["verdict"] == "proved" for r in results)
+    ours_refuted = sum(r["verdict"] == "refuted" for r in results)
+    print(f"naive baseline on {len(sample)} identity/derivation claims (seed 0): {naive_s:.1f} s, {naive_proved} proved")
+    print(f"claimcheck on the same claims, one job:        {ours_s:.1f} s, {ours_proved} proved, "
+          f"{ours_refuted} refuted")
+    print(f"claimcheck / naive: {ours_s / naive_s:.2f}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--library", type=Path, default=ROOT / "problems")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--naive", type=int, default=125, metavar="N", help="claims in the sample of (d)")
+    parser.add_argument("--naive-only", action="store_true", help="run (d) only")
+    parser.add_argument("--timeout", type=float, default=60.0, help="seconds per claim in (d)")
     args = parser.parse_args()
+    sys.path.insert(0, str(ROOT))
+    naive_comparison(args.library, args.naive, args.timeout)
+    if args.naive_only:
+        return
     with tempfile.TemporaryDirectory(prefix="claimcheck-perf-") as scratch:
         scratch = Path(scratch)
         library, cache_dir = scratch / "problems", scratch / "cache"
