@@ -204,8 +204,9 @@ def cache():
 def cache_clear(cache_dir):
     """Forget every cached result."""
     from harness.cache import DATABASE_NAME
-    if not (_cache_folder(cache_dir) / DATABASE_NAME).exists():
-        out.print(Text(printable(f"no verdict cache in {_cache_folder(cache_dir)}", keep="")), soft_wrap=True)
+    folder = _cache_folder(cache_dir)
+    if not (folder / DATABASE_NAME).exists():
+        out.print(Text(printable(f"no verdict cache in {folder}", keep="")), soft_wrap=True)
         return
     with _opened_cache(cache_dir, no_cache=False) as store:
         out.print(Text(printable(f"cleared {store.clear()} result(s) from {store.directory}", keep="")), soft_wrap=True)
