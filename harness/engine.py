@@ -10,6 +10,8 @@ import time
 import zlib
 from typing import Any
 
+import sympy as sp
+
 from harness import backends
 from harness.backends.result import SymbolicResult
 from harness.language.errors import SpecError
@@ -58,7 +60,9 @@ class Engine:
         # Each backend's full ladder, only where it can still change that backend's answer: a part with a
         # confirmed counterexample is refuted (the quick pass above has already looked for a conflict).
         for b in self.backends:
-            undecided = [i for i, proof in enumerate(proofs) if proof[b.name].result == "unknown" and samples[i].point is None]
+            # A counterexample that rests on a quadrature may be a missed narrow peak: the ladder still speaks.
+            undecided = [i for i, proof in enumerate(proofs) if proof[b.name].result == "unknown"
+                         and (samples[i].point is None or samples[i].rests_on_integral)]
             for n, i in enumerate(undecided):
                 share = max(0.0, self.symbolic_left(b)) / (len(undecided) - n)
                 full = self.prove(b, differences[i], where, budget=share)
@@ -88,36 +92,56 @@ class Engine:
         values, conditions = exprs[:2 * n], exprs[2 * n:]
         declarations = self._declarations(values + conditions, families)
         symbols = list(declarations)
-        evaluator = numeric.Evaluator(values, symbols)
+        sides = numeric.Sides(list(zip(values[:n], values[n:])), symbols)
         condition_check = numeric.Conditions(conditions, symbols)
+        # A quadrature at hundreds of digits is slow, and its noise is its own tolerance, not the precision's.
+        integral = any(v.has(sp.Integral) for v in values)
+        max_dps = 2 * numeric.CONFIRM_DPS if integral else numeric.MAX_DPS
+        tolerance = (numeric.REL_TOL, 0)  # no absolute floor: rounding is measured against the terms of each side
 
         def probe(point):
             if not condition_check.hold(point):
                 return None
-            try:
-                v = evaluator(point)
+            try:  # a disagreement counts only once its digits are stable as the precision rises
+                verdict = numeric.judge(sides, point, *tolerance, max_dps=max_dps)
             except numeric.InvalidPoint:
                 return None
-            bad = [i for i in range(n) if not numeric.close(v[i], v[n + i])]
-            if not bad:
-                return True
-            try:  # confirm at higher precision before calling it a counterexample
-                v50 = evaluator(point, numeric.CONFIRM_DPS)
-            except numeric.InvalidPoint:
-                return None
-            confirmed = [i for i in bad if not numeric.close(v50[i], v50[n + i])]
-            if not confirmed:
-                return None  # a precision artefact, not a counterexample: do not count this point
-            i = confirmed[0]
-            return {"component": i, "lhs": numeric.show(v50[i]), "rhs": numeric.show(v50[n + i])}
+            if verdict is None or verdict is True:
+                return verdict  # None: the digits never settled, not a counterexample and not a valid sample
+            i, values, dps = verdict
+            return {"component": i, "lhs": numeric.show(values[0]), "rhs": numeric.show(values[1]),
+                    "values": values, "dps": dps}
 
         size = sampling.domain_size(declarations.values())
         needed = min(self.settings.samples, size) if size is not None else self.settings.samples
-        result = sampling.search(probe, declarations, samples=self.settings.samples, seed_value=self.seed)
+        special = sampling.singular_points(values + conditions, symbols)
+        result = sampling.search(probe, declarations, samples=self.settings.samples, seed_value=self.seed,
+                                 special=special)
         result.needed = needed
+        result.rests_on_integral = integral
+        if result.point is not None and not integral and not self._recheck(sides, result, tolerance):
+            result.point, result.info = None, None  # a shrunk point whose digits did not survive 200 digits
         if result.point is not None:
             result.counterexample = self._counterexample(result, families, len(comparison.pairs))
         return result
+
+    @staticmethod
+    def _recheck(sides, result, tolerance):
+        """The final counterexample once more, far above the precision it settled at: a cancellation deeper
+        than the precisions compared inside one term may still look stable at both."""
+        i, previous = result.info["component"], result.info["values"]
+        try:
+            values = sides(result.point, max(4 * numeric.CONFIRM_DPS, 2 * result.info["dps"]))[i]
+        except numeric.InvalidPoint:
+            return False
+        if not (numeric.agreement(*values, *tolerance) == "disagree" and numeric.settled(values, previous)):
+            return False
+        # Last, the difference by SymPy's own adaptive precision: mpmath may compute an exact zero as 0 at every
+        # precision tried, through a cancellation deeper than all of them (a generic function's exp term at t = 1000).
+        certified = sides.certified_difference(i, result.point)
+        if certified is NotImplemented:
+            return True
+        return certified is not None and abs(certified) > tolerance[0] * max(abs(values[0]), abs(values[1]))
 
     def _declarations(self, exprs, families):
         free = set().union(*(e.free_symbols for e in exprs)) if exprs else set()
@@ -212,20 +236,14 @@ class Engine:
         zero = [p for p in proofs if p.result == "zero"]
         exprs, families = sampling.concretize([e], self.table)
         declarations = self._declarations(exprs, families)
-        evaluator = numeric.Evaluator(exprs, list(declarations))
+        sides = numeric.Sides([(exprs[0], sp.Integer(0))], list(declarations))
 
         def probe(point):  # a "failure" here is the nonzero value we are looking for
-            try:
-                (v,) = evaluator(point)
+            try:  # zero means zero against the size of its terms, whatever their scale
+                verdict = numeric.judge(sides, point)
             except numeric.InvalidPoint:
                 return None
-            if abs(v) <= numeric.ABS_TOL:
-                return True
-            try:
-                (v50,) = evaluator(point, numeric.CONFIRM_DPS)
-            except numeric.InvalidPoint:
-                return None
-            return {"value": numeric.show(v50)} if abs(v50) > numeric.ABS_TOL else None
+            return verdict if verdict is None or verdict is True else {"value": numeric.show(verdict[1][0])}
 
         # A witness is not shrunk: shrinking would push it towards the smallest nonzero value.
         found = sampling.search(probe, declarations, samples=self.settings.samples, seed_value=self.seed, shrink=False)

@@ -7,6 +7,7 @@ from fractions import Fraction
 
 import mpmath
 import sympy as sp
+from sympy.core.evalf import PrecisionExhausted
 from sympy.printing.pycode import MpmathPrinter
 
 from harness.language.vocabulary import MatrixExpEntry, NSolve, numeric_matrix_exp
@@ -51,37 +52,86 @@ def show(value):
 
 MAX_PIECES = 64
 QUAD_TOLERANCE = mpmath.mpf(10) ** -12  # relative: well inside the comparison tolerance
+QUAD_NOISE = mpmath.mpf(10) ** -10      # relative noise of a quadrature's value (QUAD_TOLERANCE, with a margin)
+PROBES = 7                              # interior points that give a finite integral its rough size
 
 
 def adaptive_quad(f, *intervals):
     """mpmath.quad on a finite interval, split where the error is largest until the total error
-    estimate meets QUAD_TOLERANCE (QUADPACK's global adaptive scheme).
+    estimate is small against the size of the integral (QUADPACK's global adaptive scheme).
 
     Plain tanh-sinh quadrature loses digits at a kink inside the interval (an |x - c|, a max): each
     split shrinks the piece that holds it. A value that does not converge within MAX_PIECES is no
-    value at all (InvalidPoint), never a number with wrong digits that would refute a true claim.
+    value at all (InvalidPoint), never a number with wrong digits that would refute a true claim;
+    nor is a value whose error is as large as itself (a missed narrow peak). A value far below the
+    size of its integrand is a cancellation (an odd integrand): it is exactly 0, so that an outer
+    integral does not integrate rounding noise.
     """
     if len(intervals) != 1:
         return mpmath.quad(f, *intervals)
     a, b = (mpmath.mpmathify(v) for v in intervals[0])
+    size = _QuadSize(f, a, b)
     if not (mpmath.isfinite(a) and mpmath.isfinite(b)):
-        return mpmath.quad(f, [a, b])
+        return size.settle(*mpmath.quad(f, [a, b], error=True))
+
+    scale = size.size() / abs(b - a) if b != a else 0  # the mean of |f|: the integrand is refined relative to it
 
     def piece(lo, hi):
-        value, error = mpmath.quad(f, [lo, hi], error=True)
+        value, error = _unit_quad(f, lo, hi, scale or 1)
         return (-error, lo, hi, value)  # a heap of the largest errors first
 
     pieces = [piece(a, b)]
     while True:
-        total = mpmath.fsum(p[3] for p in pieces)
-        if -mpmath.fsum(p[0] for p in pieces) <= QUAD_TOLERANCE * max(1, abs(total)):
-            return total
-        if len(pieces) >= MAX_PIECES:
-            raise InvalidPoint(f"the quadrature over [{mpmath.nstr(a, 8)}, {mpmath.nstr(b, 8)}] does not converge")
+        total, error = mpmath.fsum(p[3] for p in pieces), -mpmath.fsum(p[0] for p in pieces)
+        if error <= QUAD_TOLERANCE * max(abs(total), size.size()) or len(pieces) >= MAX_PIECES:
+            return size.settle(total, error)
         _, lo, hi, _ = heapq.heappop(pieces)
         middle = (lo + hi) / 2
         heapq.heappush(pieces, piece(lo, middle))
         heapq.heappush(pieces, piece(middle, hi))
+
+
+class _QuadSize:
+    """The size of an integral's integrand, |f| integrated roughly: the scale against which its value and
+    its error estimate are judged, with no absolute floor."""
+
+    def __init__(self, f, a, b):
+        self.f, self.a, self.b, self._size = f, a, b, None
+
+    def settle(self, value, error):
+        """The integral's value, 0 for a cancellation, or InvalidPoint when the error is not small.
+
+        Over a finite interval the size is cheap and always taken; over an infinite one (a quadrature of
+        |f|) only when the error estimate is not already small against the value."""
+        finite = mpmath.isfinite(self.a) and mpmath.isfinite(self.b)
+        if error <= QUAD_TOLERANCE * abs(value) and not finite:
+            return value
+        size = self.size()
+        if error > QUAD_TOLERANCE * max(abs(value), size):
+            raise InvalidPoint(f"the quadrature over [{mpmath.nstr(self.a, 8)}, {mpmath.nstr(self.b, 8)}] "
+                               "does not converge")
+        return value if abs(value) > QUAD_NOISE * size else mpmath.mpf(0)
+
+    def size(self):
+        if self._size is None:
+            a, b, magnitude = self.a, self.b, (lambda x: abs(self.f(x)))
+            if mpmath.isfinite(a) and mpmath.isfinite(b):  # the mean of |f| at a few points: a scale, not a value
+                width = b - a
+                self._size = abs(width) * mpmath.fsum(magnitude(a + width * k / (PROBES + 1))
+                                                      for k in range(1, PROBES + 1)) / PROBES
+            else:
+                with mpmath.workdps(15):
+                    self._size = mpmath.quad(magnitude, [a, b])
+        return self._size
+
+
+def _unit_quad(f, lo, hi, scale):
+    """(value, error) of the integral over [lo, hi], computed over [0, 1] with f divided by scale (its size):
+    mpmath stops refining once its error estimate is below eps in absolute terms, so that a tiny interval (an
+    inner integral near a corner) or a tiny integrand would otherwise keep only its first digits."""
+    width = hi - lo
+    value, error = mpmath.quad(lambda u: f(lo + width * u) / scale, [0, 1], error=True)
+    return value * width * scale, error * abs(width) * scale
 
 
 # Nodes that lambdify's mpmath printer mistranslates or cannot print.
@@ -224,6 +274,128 @@ def _protect_limit_variables(expr):
 def close(a, b, rel_tol=REL_TOL, abs_tol=ABS_TOL):
     """|a - b| <= abs_tol + rel_tol * max(|a|, |b|)."""
     return abs(a - b) <= abs_tol + rel_tol * max(abs(a), abs(b))
+
+
+GUARD_DIGITS = 5        # digits a sum of terms may lose to rounding, beyond the working precision
+MAX_DPS = 800           # how far a disagreement is pursued before the point counts as unsettled
+STABLE = mpmath.mpf(10) ** -3  # a difference whose leading digits survive a precision raise is real
+
+
+class Sides:
+    """The pairs lhs_i = rhs_i evaluated term by term (the terms of each side's sum), so that each side
+    comes with the size of the terms it is made of: the scale of its rounding error."""
+
+    def __init__(self, pairs, symbols):
+        self.pairs, self.symbols = [tuple(sp.sympify(side) for side in pair) for pair in pairs], list(symbols)
+        exprs, self.layout = [], []
+        for pair in pairs:
+            sides = []
+            for side in pair:
+                terms = sp.Add.make_args(sp.sympify(side))
+                sides.append((len(exprs), len(terms), [t.has(sp.Integral) for t in terms]))
+                exprs.extend(terms)
+            self.layout.append(sides)
+        self.evaluator = Evaluator(exprs, symbols)
+
+    def __call__(self, point, dps=WORKING_DPS):
+        """[(lhs, rhs, lhs noise, rhs noise)] at point; raises InvalidPoint where undefined."""
+        values = self.evaluator(point, dps)
+        with mpmath.workdps(dps):  # the sums at the precision of their terms
+            return self._sums(values, dps)
+
+    def _sums(self, values, dps):
+        rounding = mpmath.mpf(10) ** (GUARD_DIGITS - dps)
+        result = []
+        for sides in self.layout:
+            side_values = []
+            for start, count, integral in sides:
+                terms = values[start:start + count]
+                noise = max(abs(t) * (QUAD_NOISE if q else rounding) for t, q in zip(terms, integral))
+                side_values.append((mpmath.fsum(terms), noise))
+            (a, noise_a), (b, noise_b) = side_values
+            result.append((a, b, noise_a, noise_b))
+        return result
+
+
+    def certified_difference(self, i, point):
+        """lhs_i - rhs_i at point by SymPy's evalf, which raises its working precision until the digits it
+        returns are right (strict): None when they cannot be (an exact zero that mpmath computed as a number
+        or as 0 through a cancellation deeper than its precision). Only for what evalf evaluates directly."""
+        subs = {s: exact(point[s]) for s in self.symbols}
+        difference = self.pairs[i][0] - self.pairs[i][1]
+        if difference.has(*SLOW_ONLY, MatrixExpEntry, sp.Integral):
+            return NotImplemented
+        try:
+            value = difference.xreplace(subs).evalf(CERTIFIED_DIGITS, strict=True, maxn=2 * MAX_DPS)
+        except PrecisionExhausted:
+            return None
+        except EVALUATION_ERRORS:
+            return NotImplemented
+        return value if value.is_number else NotImplemented
+
+
+CERTIFIED_DIGITS = 15
+
+
+def agreement(a, b, noise_a, noise_b, rel_tol=REL_TOL, abs_tol=0):
+    """'agree', 'disagree' or 'unsure' (the rounding noise of the terms hides the answer).
+
+    The tolerance is relative to the values; beneath it, a difference within the rounding noise of the
+    terms is zero only when both sides are (an exact cancellation), never when one side is a clear number."""
+    difference, noise = abs(a - b), noise_a + noise_b
+    tol = abs_tol + rel_tol * max(abs(a), abs(b))
+    if difference > tol + noise:
+        return "disagree"
+    if noise <= tol or (abs(a) <= noise_a and abs(b) <= noise_b):
+        return "agree"
+    return "unsure"
+
+
+def judge(sides, point, rel_tol=REL_TOL, abs_tol=0, dps=WORKING_DPS, max_dps=MAX_DPS):
+    """True when every pair agrees at point; (i, (lhs, rhs, lhs noise, rhs noise), dps) for a pair that disagrees
+    with digits that stay stable as the precision rises (dps: the precision they settled at); None when the
+    digits do not settle by max_dps (not a counterexample). Raises InvalidPoint.
+
+    A difference that shrinks as fast as the precision rises is a rounding residue, not a difference: an
+    exact zero computed through a cancellation inside one term (sin^2 + cos^2 - 1 under a limit), whose
+    terms are not visible to the noise estimate of its side."""
+    previous, previous_dps, shrinks = {}, dps, {}
+    while True:
+        values = sides(point, dps)
+        states = [agreement(*v, rel_tol, abs_tol) for v in values]
+        for i, state in enumerate(states):
+            shrunk = state == "disagree" and i in previous and residue(values[i], previous[i], dps - previous_dps)
+            shrinks[i] = shrinks.get(i, 0) + 1 if shrunk else 0
+            if shrinks[i] >= 2:  # twice in a row: a tiny true difference stops shrinking once its digits show
+                states[i] = "agree"
+        if all(state == "agree" for state in states):
+            return True
+        for i, state in enumerate(states):
+            if state == "disagree" and i in previous and settled(values[i], previous[i]):
+                return i, values[i], dps
+        previous, previous_dps = {i: values[i] for i, state in enumerate(states) if state == "disagree"}, dps
+        if dps >= max_dps:
+            return None
+        dps = min(max_dps, max(CONFIRM_DPS, 2 * dps))
+
+
+def residue(now, before, digits):
+    """Whether a difference fell by (nearly) the digits the precision rose by: rounding, not a difference."""
+    (a, b, _, _), (a0, b0, _, _) = now, before
+    return abs(a - b) <= abs(a0 - b0) * mpmath.mpf(10) ** (GUARD_DIGITS - digits)
+
+
+def settled(now, before):
+    """Whether a disagreement (lhs, rhs, lhs noise, rhs noise) keeps its digits from one precision to a higher one.
+
+    The difference alone is not enough: when one side loses all its digits inside a single term (1/det of a
+    matrix exponential whose entries cancel), the other side's size dominates the difference, which then looks
+    stable. Each side must keep its own leading digits, or be a rounding residue of its terms at both precisions."""
+    (a, b, noise_a, noise_b), (a0, b0, noise_a0, noise_b0) = now, before
+    if abs((a - b) - (a0 - b0)) > STABLE * abs(a - b):
+        return False
+    return all(abs(v - v0) <= STABLE * abs(v) or (abs(v) <= noise and abs(v0) <= noise0)
+               for v, v0, noise, noise0 in ((a, a0, noise_a, noise_a0), (b, b0, noise_b, noise_b0)))
 
 
 class Conditions:

@@ -28,25 +28,92 @@ SIMPLE = [Fraction(v) for v in (1, 2, "1/2", -1, 3, -2, "3/2", "-1/2", 0, 4, -3,
 
 def real_strategy(lo, hi, exclude_zero=False):
     """Reals in [lo, hi]: a quarter simple values, the rest on the grid; shrinking prefers the simple ones."""
-    grid = st.integers(math.ceil(lo * GRID), math.floor(hi * GRID)).map(lambda k: Fraction(k, GRID))
+    step = GRID
+    while (Fraction(hi) - Fraction(lo)) * step < GRID:  # a narrow range (an hbar's): a grid as fine as it needs
+        step *= 10
+    grid = st.integers(math.ceil(Fraction(lo) * step), math.floor(Fraction(hi) * step)).map(lambda k: Fraction(k, step))
     simple = [v for v in SIMPLE if lo <= v <= hi and not (exclude_zero and v == 0)]
     strategy = st.one_of(st.sampled_from(simple), grid, grid, grid) if simple else grid
     return strategy.filter(lambda v: v != 0) if exclude_zero else strategy
 
 
-def strategy_for(declaration: Declaration):
-    """The one strategy a declaration maps to."""
+WIDE_EXPONENTS = (-9, 6)  # magnitudes 1e-9 .. 1e7 beyond the default ranges
+WIDE_INTEGERS = 3         # integers up to 10**3 in size: a Sum or a factorial of one stays cheap
+NEAR = 9                  # points down to 1e-9 from a singular point
+
+
+def bounds(declaration: Declaration):
+    """The hard bounds of a declaration's domain: its explicit range, else the whole domain."""
+    if declaration.range is not None:
+        lo, hi = declaration.range
+    else:
+        lo, hi = -math.inf, math.inf
+    flags = declaration.flags
+    if "positive" in flags:
+        lo = max(lo, 1 if declaration.domain == "integer" else 0)
+    if "nonnegative" in flags:
+        lo = max(lo, 0)
+    return lo, hi
+
+
+def within(lo, hi, exclude_zero=False):
+    """Whether a value keeps to the hard bounds (lo excluded only where it is the 0 of a positive)."""
+    return lambda v: lo <= v <= hi and not (exclude_zero and v == 0)
+
+
+def wide_strategy(lo, hi, exclude_zero=False):
+    """Exact values on a log scale, both signs where the bounds allow: large, small and tiny magnitudes."""
+    top = WIDE_EXPONENTS[1] if math.isinf(max(abs(lo), abs(hi))) else math.floor(math.log10(max(abs(lo), abs(hi))))
+    bottom = WIDE_EXPONENTS[0]
+    if lo > 0 or hi < 0:  # a range away from 0: its own decades only
+        bottom = max(bottom, math.floor(math.log10(min(abs(lo), abs(hi)))))
+    exponents = st.integers(min(bottom, top), max(bottom, top))
+    signs = [s for s in (1, -1) if (hi > 0 if s > 0 else lo < 0)] or [1]
+    value = st.builds(lambda sign, m, e: sign * Fraction(m, 1000) * Fraction(10) ** e,
+                      st.sampled_from(signs), st.integers(1000, 9999), exponents)
+    return value.filter(within(lo, hi, exclude_zero))
+
+
+def near_strategy(points, lo, hi, exclude_zero=False):
+    """Points at 10^-1 .. 10^-NEAR on either side of the expression's singular points."""
+    value = st.builds(lambda c, sign, k: c + sign * Fraction(1, 10 ** k),
+                      st.sampled_from(points), st.sampled_from((1, -1)), st.integers(1, NEAR))
+    return value.filter(within(lo, hi, exclude_zero))
+
+
+def integer_strategy(declaration: Declaration):
+    """The default range, then integers beyond it on a log scale, within the hard bounds."""
+    lo, hi = bounds(declaration)
+    default_lo, default_hi = declaration.sampling_range
+    keep = within(lo, hi, exclude_zero="nonzero" in declaration.flags)
+    core = st.integers(math.ceil(max(lo, default_lo)), math.floor(min(hi, default_hi))).filter(keep)
+    if declaration.range is not None:
+        return core
+    wide = st.integers(1, WIDE_INTEGERS).flatmap(lambda k: st.integers(-10 ** k, 10 ** k))
+    return st.one_of(core, wide.filter(keep))
+
+
+def strategy_for(declaration: Declaration, special=()):
+    """The one strategy a declaration maps to: mostly its sampling range (simple values first, for
+    shrinking), a fifth over the whole domain on a log scale, and points near the singular points."""
     lo, hi = declaration.sampling_range
     domain = declaration.domain
     if domain == "integer":
-        return st.integers(math.ceil(lo), math.floor(hi))
-    if domain == "complex":
-        return st.tuples(real_strategy(lo, hi), real_strategy(lo, hi))
+        return integer_strategy(declaration)
     if domain == "positive":
-        return real_strategy(max(lo, 0), hi, exclude_zero=True)
-    if domain == "nonnegative":
-        return real_strategy(max(lo, 0), hi)
-    return real_strategy(lo, hi, exclude_zero=domain == "nonzero")
+        lo = max(lo, 0)
+    elif domain == "nonnegative":
+        lo = max(lo, 0)
+    exclude_zero = domain in ("positive", "nonzero")
+    core = real_strategy(lo, hi, exclude_zero=exclude_zero)
+    hard_lo, hard_hi = bounds(declaration)
+    wide = [wide_strategy(hard_lo, hard_hi, exclude_zero)]
+    if special and domain != "complex":
+        wide.append(near_strategy(list(special), hard_lo, hard_hi, exclude_zero))
+    if domain == "complex":
+        part = st.one_of(core, *wide)
+        return st.tuples(part, part)
+    return st.one_of(core, *wide)
 
 
 def domain_size(declarations):
@@ -55,9 +122,45 @@ def domain_size(declarations):
     for d in declarations:
         if d.domain != "integer":
             return None
-        lo, hi = d.sampling_range
+        lo, hi = bounds(d)
+        if math.isinf(lo) or math.isinf(hi):
+            return None
         size *= max(0, math.floor(hi) - math.ceil(lo) + 1)
     return size
+
+
+MAX_SINGULAR_BASES = 40
+
+
+def singular_points(exprs, symbols):
+    """symbol -> the real points where a denominator, a log's or a root's argument of one variable
+    vanishes (a pole or a branch point): where claims that hold elsewhere tend to break."""
+    bases = set()
+    for e in exprs:
+        for node in sp.preorder_traversal(e):
+            if isinstance(node, sp.Pow) and node.exp.is_number and not (node.exp.is_integer and node.exp > 0):
+                bases.add(node.base)
+            elif isinstance(node, sp.log):
+                bases.add(node.args[0])
+            if len(bases) > MAX_SINGULAR_BASES:
+                break
+    points = {}
+    for base in bases:
+        while isinstance(base, (sp.Abs, sp.sign)):  # 1/|x - c|: the pole is still at x = c
+            base = base.args[0]
+        free = base.free_symbols
+        if len(free) != 1 or next(iter(free)) not in symbols:
+            continue
+        (s,) = free
+        try:
+            poly = sp.Poly(base, s)
+            roots = poly.real_roots() if poly.degree() <= 4 and poly.is_univariate else []
+        except (sp.PolynomialError, sp.GeneratorsNeeded, NotImplementedError, ValueError):
+            continue
+        for r in roots:
+            exact = Fraction(str(r)) if r.is_Rational else Fraction(str(sp.Float(r, 20))).limit_denominator(10 ** 15)
+            points.setdefault(s, set()).add(exact)
+    return {s: sorted(p) for s, p in points.items()}
 
 
 @dataclass
@@ -72,10 +175,12 @@ class FunctionFamily:
         name, n = generic.name, len(generic.args)
         u = sp.symbols(f"_u0:{n}", real=True)
         coeffs = {}
+        # A function declared complex takes complex values: its coefficients are complex.
+        domain = {"complex"} if generic.declaration.domain == "complex" else {"real"}
 
         def coefficient(label, rng=(-2.0, 2.0)):
-            symbol = sp.Symbol(f"{name}.{label}", real=True)
-            coeffs[symbol] = Declaration(symbol.name, range=rng)
+            symbol = sp.Symbol(f"{name}.{label}", **({"real": True} if domain == {"real"} else {}))
+            coeffs[symbol] = Declaration(symbol.name, flags=frozenset(domain), range=rng)
             return symbol
 
         body = coefficient("a0")
@@ -92,7 +197,8 @@ class FunctionFamily:
 
         Coefficients that are not in the point did not matter (they dropped out): they show as 0.
         """
-        values = {s: sp.Rational(point.get(s, 0)) for s in self.coefficients}
+        exact = lambda v: sp.Rational(v[0]) + sp.I * sp.Rational(v[1]) if isinstance(v, tuple) else sp.Rational(v)
+        values = {s: exact(point.get(s, 0)) for s in self.coefficients}
         args = list(generic.args)
         body = self.template.expr.xreplace(values).xreplace(dict(zip(self.template.signature, args)))
         return f"{generic.name}({', '.join(map(str, args))}) = {body}"
@@ -127,16 +233,21 @@ class SearchResult:
     error: str | None = None
     needed: int = 0             # valid points the engine asks for (fewer when the domain is small)
     counterexample: dict | None = None  # the point as the report shows it
+    rests_on_integral: bool = False     # the values came from quadratures: a counterexample may be a missed peak
 
 
-def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: bool = True) -> SearchResult:
+def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: bool = True,
+           special=None) -> SearchResult:
     """Look for a point where probe(point) returns a failure.
 
     probe returns None (invalid point: rejected), True (agrees) or a truthy
     non-True object describing a confirmed failure. Deterministic for a seed.
+    special: symbol -> singular points to sample near.
     """
     symbols = list(declarations)
-    strategy = st.tuples(*[strategy_for(declarations[s]) for s in symbols]) if symbols else st.just(())
+    special = special or {}
+    strategy = (st.tuples(*[strategy_for(declarations[s], special.get(s, ())) for s in symbols])
+                if symbols else st.just(()))
     counted = {"valid": 0}
 
     def check(values):

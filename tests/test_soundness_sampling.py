@@ -1,0 +1,139 @@
+"""Issue 10, the numeric half of soundness: hostile specs under tests/hostile/sampling/, each claim with
+the verdict (or the verdicts allowed) it must get, run through the real loader and runner."""
+
+from pathlib import Path
+
+import pytest
+from conftest import load_case_file
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from harness.language.symbols import Declaration
+from harness.numeric import sampling
+from harness.runner import run_claims
+from harness.settings import Settings
+
+HOSTILE = Path(__file__).parent / "hostile" / "sampling"
+
+
+def _check(name, **kw):
+    problem, expectations = load_case_file(HOSTILE / name)
+    results = run_claims(problem.claims, Settings(**{"samples": 60, "seed": 0, "timeout": 60.0, **kw}), jobs=1)
+    failures = []
+    for result, claim in zip(results, problem.claims):
+        expected = expectations[claim.id]
+        allowed = expected["verdict"] if isinstance(expected["verdict"], list) else [expected["verdict"]]
+        if result["verdict"] not in allowed:
+            failures.append(f"{claim.id}: {result['verdict']}, expected {allowed} ({result['detail']})")
+        elif result["verdict"] == "refuted":
+            example = result["counterexample"] or {}
+            missing = [s for s in expected.get("counterexample", []) if s not in example.get("point", {})]
+            if missing or (expected.get("functions") and not example.get("functions")):
+                failures.append(f"{claim.id}: counterexample {example} lacks {missing or 'functions'}")
+    assert not failures, "\n".join(failures)
+    return {claim.id: result for claim, result in zip(problem.claims, results)}
+
+
+def test_sampling_reaches_the_whole_domain():
+    """Issue 10 item 3: claims false only beyond [-5, 5], for integers beyond [-5, 5], or within 1e-6 of a
+    pole are refuted; an explicit range and a positive flag stay hard bounds; counterexamples still shrink."""
+    results = _check("domain.yaml")
+    point = results["true-only-below-seven"]["counterexample"]["point"]
+    assert float(point["x"]) > 7 and len(point["x"]) <= 8, point  # shrunk to a short number, not 1234.5678
+    assert abs(int(results["product-of-eleven-consecutive"]["counterexample"]["point"]["n"])) == 6  # shrunk
+
+
+def test_domain_strategies_respect_hard_bounds():
+    """Issue 10 item 3: wide draws keep to the flags and explicit ranges, and do reach beyond the defaults."""
+    cases = [Declaration("x"), Declaration("r", frozenset({"positive"})),
+             Declaration("w", frozenset({"real"}), range=(-1.0, 1.0)),
+             Declaration("n", frozenset({"integer"})), Declaration("m", frozenset({"integer", "positive"}))]
+    seen = {d.name: [] for d in cases}
+
+    @settings(max_examples=300, database=None, derandomize=True)
+    @given(st.tuples(*[sampling.strategy_for(d) for d in cases]))
+    def draw(values):
+        for d, v in zip(cases, values):
+            seen[d.name].append(v)
+
+    draw()
+    assert max(abs(v) for v in seen["x"]) > 100 and 0 < min(abs(v) for v in seen["x"] if v) < 1e-5
+    assert min(seen["r"]) > 0 and max(seen["r"]) > 100
+    assert all(-1 <= v <= 1 for v in seen["w"])
+    assert max(abs(v) for v in seen["n"]) > 5 and min(seen["m"]) >= 1
+
+
+def test_complex_generic_functions_take_complex_values():
+    """Issue 10 item 4 (sampling half): sqrt(f**2) = Abs(f) with f declared complex is refuted by sampling
+    (SymPy only: declaring f complex to Maxima is the other half of the item)."""
+    _check("complex-function.yaml", backends=("sympy",))
+
+
+def test_tolerance_follows_the_scale_of_the_terms():
+    """Issue 10 item 5: hbar*omega = 2*hbar*omega with hbar = 1.05e-34 (given, or a tiny declared range) is
+    refuted; an equation of motion multiplied by hbar is still proved (its factor hbar is not zero)."""
+    _check("scale.yaml")
+
+
+def test_precision_is_raised_before_a_disagreement_counts():
+    """Issue 10 item 6: cosh(140)^2 - sinh(140)^2 = 1 and (y + 1e40)^2 - (y - 1e40)^2 = 4e40 y are proved,
+    not refuted or in conflict; the same expressions with a wrong right-hand side are still refuted."""
+    _check("precision.yaml")
+
+
+def test_a_quadrature_that_misses_a_peak_is_no_counterexample():
+    """Issue 10 item 7: a normal density of width 1e-8 is not refuted by a quadrature that misses its peak;
+    a false integral claim still is. (A long timeout: the symbolic ladder must get its turn on a loaded machine.)"""
+    _check("quadrature.yaml", timeout=150.0)
+
+
+def test_a_side_that_lost_its_digits_inside_a_term_is_no_counterexample():
+    """Issue 10 item 6: inv(exp(B)) = exp(-B) at B = (1 1; 1 -1000) loses ~430 digits in the determinant of
+    exp(B), so that at 30, 50 and 200 digits one entry of inv(exp(B)) is garbage far smaller than the entry of
+    exp(-B), and the difference (dominated by exp(-B)) looks stable: the library's true claim
+    4.10-matrix-exponential/inverse was refuted at this point. Each side must keep its own digits."""
+    import sympy as sp
+
+    from harness.language.vocabulary import _exp
+    from harness.numeric import evaluation as numeric
+    a, d = sp.symbols("a d", real=True)
+    B = sp.Matrix([[a, 1], [1, d]])
+    lhs, rhs = _exp(B).adjugate() / _exp(B).det(method="berkowitz"), _exp(-B)
+    sides = numeric.Sides(list(zip(lhs, rhs)), [a, d])
+    assert numeric.judge(sides, {a: 1, d: -1000}) in (True, None)  # agrees, or unsettled by 800 digits
+    _check("cancellation-in-a-term.yaml")
+
+
+def test_a_quadrature_is_judged_against_the_size_of_its_integrand():
+    """Issue 10 items 5 and 7: a quadrature has no absolute floor. An odd integrand's rounding residue is a
+    cancellation (exactly 0, so that an outer integral does not integrate noise, and quickly: the 5.15 lamina's
+    off-diagonal moment timed out before); a tiny integrand keeps all its digits; a missed narrow peak is no value."""
+    import mpmath
+
+    from harness.numeric import evaluation as numeric
+    with mpmath.workdps(30):
+        y = mpmath.mpf("0.3")
+        assert numeric.adaptive_quad(lambda x: x * y, (-(2 - y), 2 - y)) == 0
+        assert numeric.adaptive_quad(lambda y: numeric.adaptive_quad(lambda x: x * y, (-(2 - y), 2 - y)), (0, 2)) == 0
+        tiny = numeric.adaptive_quad(lambda x: mpmath.mpf("1e-40") * x ** 2, (0, 1))
+        assert abs(tiny - mpmath.mpf("1e-40") / 3) <= mpmath.mpf("1e-65")
+        with pytest.raises(numeric.InvalidPoint):
+            s = mpmath.mpf("1e-8")
+            numeric.adaptive_quad(lambda x: mpmath.exp(-(x - 1) ** 2 / (2 * s ** 2)) / (mpmath.sqrt(2 * mpmath.pi) * s),
+                                  (-mpmath.inf, mpmath.inf))
+
+
+def test_a_cancellation_inside_one_term_is_no_counterexample():
+    """Issue 10 item 6, by sampling alone: a residue inside one term that shrinks with the precision is a zero
+    (10.17-projectile-hamilton-jacobi/initial-conditions had no valid sample without this rule); an exact zero
+    computed as 0 through a cancellation deeper than every precision tried is not certified by SymPy's evalf,
+    and so is no counterexample (1.9-gauge-transformation/motion-unaffected was a conflict at t = 1000)."""
+    _check("residue.yaml", backends=())
+    import sympy as sp
+
+    from harness.numeric import evaluation as numeric
+    y = sp.Symbol("y", real=True)
+    sides = numeric.Sides([(y * (sp.cosh(1000 * y) ** 2 - sp.sinh(1000 * y) ** 2), y), (y + 1, y)], [y])
+    assert sides(({y: 1}), 800)[0][0] == 0  # what mpmath computes, at every precision up to 800 digits
+    assert sides.certified_difference(0, {y: 1}) is None
+    assert abs(sides.certified_difference(1, {y: 1}) - 1) < 1e-14
