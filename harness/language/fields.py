@@ -15,9 +15,12 @@ import sympy as sp
 from harness.language.errors import SpecError
 from harness.language.symbols import NAME_SCHEMA
 
-_EXPR = {"type": ["string", "number"]}
-_EXPR_TREE = {"anyOf": [_EXPR, {"type": "array", "minItems": 1,
-                                "items": {"anyOf": [_EXPR, {"type": "array", "minItems": 1, "items": _EXPR}]}}]}
+# An expression in SymPy syntax, or in LaTeX as {tex: "..."} (harness/language/latex.py)
+TEX = {"type": "object", "additionalProperties": False, "required": ["tex"],
+       "properties": {"tex": {"type": "string", "minLength": 1, "description": "the expression in LaTeX"}}}
+EXPR = {"anyOf": [{"type": ["string", "number"]}, TEX]}
+_EXPR_TREE = {"anyOf": [EXPR, {"type": "array", "minItems": 1,
+                                "items": {"anyOf": [EXPR, {"type": "array", "minItems": 1, "items": EXPR}]}}]}
 _NAME = NAME_SCHEMA
 
 
@@ -39,7 +42,7 @@ class Field:
 class Expr(Field):
     """One scalar expression."""
 
-    schema_fragment = _EXPR
+    schema_fragment = EXPR
 
     def parse(self, value, parser):
         result = parser.expression(value)
@@ -70,7 +73,7 @@ class ExprMap(Field):
     """name -> expression, such as a transformation or generalized forces."""
 
     schema_fragment = {"type": "object", "minProperties": 1,
-                       "propertyNames": _NAME, "additionalProperties": _EXPR}
+                       "propertyNames": _NAME, "additionalProperties": EXPR}
 
     def parse(self, value, parser):
         parsed = {}
@@ -85,9 +88,9 @@ class ExprMap(Field):
 class Equations(Field):
     """A list of 'lhs = rhs' (or expr = 0), or a mapping coordinate -> equation."""
 
-    schema_fragment = {"anyOf": [{"type": "array", "items": _EXPR, "minItems": 1},
+    schema_fragment = {"anyOf": [{"type": "array", "items": EXPR, "minItems": 1},
                                  {"type": "object", "minProperties": 1, "propertyNames": _NAME,
-                                  "additionalProperties": _EXPR}]}
+                                  "additionalProperties": EXPR}]}
 
     def parse(self, value, parser):
         if isinstance(value, dict):

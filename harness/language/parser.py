@@ -13,7 +13,7 @@ import re
 
 import sympy as sp
 
-from harness.language import vocabulary
+from harness.language import latex, vocabulary
 from harness.language.errors import SpecError
 
 MAX_LENGTH = 20_000
@@ -70,6 +70,8 @@ class ExpressionParser:
         """A scalar, a matrix, or (for YAML lists) a nested list of expressions."""
         if isinstance(text, list):
             return self._yaml_matrix(text)
+        if isinstance(text, dict):
+            return self._visit_tree(self._latex(text, sides=1)[0], text["tex"], "expression")
         if isinstance(text, bool) or not isinstance(text, (str, int, float)):
             raise SpecError(f"expected an expression, got {type(text).__name__} {text!r}", hint=HINT)
         return self._parse(str(text), mode="expression")
@@ -106,6 +108,10 @@ class ExpressionParser:
 
     def equation(self, text):
         """'lhs = rhs' -> (lhs, rhs); a bare expression means expr = 0."""
+        if isinstance(text, dict):
+            trees = self._latex(text, sides=2)
+            values = [self._visit_tree(tree, text["tex"], "expression") for tree in trees]
+            return values[0], values[1] if len(values) == 2 else sp.Integer(0)
         if not isinstance(text, str):
             return self.expression(text), sp.Integer(0)
         parts = EQUALS.split(text)
@@ -126,18 +132,37 @@ class ExpressionParser:
 
     # machinery -------------------------------------------------------------
 
+    def _latex(self, value, sides):
+        """The ast trees of {tex: formula} (latex.py): one, or two for an equation where sides is 2."""
+        text = value.get("tex")
+        if set(value) != {"tex"} or not isinstance(text, str):
+            raise SpecError(f"a mapping in place of an expression is {{tex: '...'}}, got {value!r}")
+        if len(text) > MAX_LENGTH:
+            raise SpecError(f"expression longer than {MAX_LENGTH} characters")
+        declared = lambda name: name in self.local or self.table.lookup(name) is not None
+        function = lambda name: (name in self.table.functions or name in vocabulary.FUNCTIONS) and name not in self.local
+        trees = latex.translate(text, declared, function)
+        if len(trees) > sides:
+            raise SpecError(f"an '=' in the expression {text!r}", hint="an equation belongs in a list of equations")
+        return trees
+
     def _parse(self, text, mode):
         if len(text) > MAX_LENGTH:
             raise SpecError(f"expression longer than {MAX_LENGTH} characters")
-        self.text, self.mode, self.sizes = text, mode, {}
+        self.text = text
         try:
             tree = ast.parse(text.strip(), mode="eval")
         except SyntaxError as exc:
             raise SpecError(f"cannot parse {text!r}: {exc.msg}", hint=HINT) from None
         except (RecursionError, MemoryError, ValueError):
             raise SpecError(f"cannot parse {text!r}: nested too deeply", hint=HINT) from None
+        return self._visit_tree(tree.body, text, mode)
+
+    def _visit_tree(self, tree, text, mode):
+        """The value of an ast expression tree, from SymPy syntax or from LaTeX."""
+        self.text, self.mode, self.sizes = text, mode, {}
         try:
-            return self.visit(tree.body)
+            return self.visit(tree)
         except SpecError:
             raise
         except RecursionError:

@@ -15,6 +15,7 @@ from pathlib import Path
 import jsonschema
 
 from harness.language.errors import SpecError
+from harness.language.fields import EXPR
 from harness.language.kinds import all_kinds
 from harness.language.symbols import FLAGS, NAME_SCHEMA
 
@@ -25,7 +26,6 @@ DRAFT = "http://json-schema.org/draft-07/schema#"
 VALIDATOR = jsonschema.Draft7Validator
 NAME = NAME_SCHEMA
 NAMES = {"type": "array", "items": NAME, "uniqueItems": True}
-EXPR = {"type": ["string", "number"]}
 
 SYMBOL = {
     "anyOf": [
