@@ -144,7 +144,7 @@ def test_errors_name_the_column_and_quote_the_formula(parser, formula, where, wh
     with pytest.raises(SpecError) as error:
         tex(parser, formula)
     message = str(error.value)
-    assert where in message and what in message and repr(formula) in message
+    assert where in message and what in message and f"LaTeX '{formula}'" in message
 
 
 def test_a_long_formula_is_quoted_cut_with_the_place_of_the_error(parser):
@@ -152,7 +152,7 @@ def test_a_long_formula_is_quoted_cut_with_the_place_of_the_error(parser):
     with pytest.raises(SpecError) as error:
         tex(parser, formula)
     message = str(error.value)
-    assert f"at column {len(formula) - 3}" in message and r"(at '\\bad')" in message
+    assert f"at column {len(formula) - 3}" in message and r"(at '\bad')" in message
     assert len(message) < 600 and "characters)..." in message
 
 

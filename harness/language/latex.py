@@ -17,7 +17,7 @@ from pathlib import Path
 
 import lark
 
-from harness.language.errors import SpecError, cut
+from harness.language.errors import SpecError, cut, printable
 
 MAX_DEPTH = 60  # nesting of groups ({...}, (...), \frac, ...): the whitelist parser's visitor recurses
 SHOWN = 120     # characters of the formula quoted in an error
@@ -54,8 +54,13 @@ def _located(text, column, problem):
     """The message of an error at a column (1-based) of the formula, quoting the formula, cut."""
     where = ""
     if isinstance(column, int) and column > 0:  # the quoted formula may be cut there: show that place too
-        where = f" at column {column} (at {text[column - 1:column + 19]!r})" if column <= len(text) else " at its end"
-    return f"cannot read the LaTeX {cut(text, SHOWN)!r}{where}: {problem}"
+        where = f" at column {column} (at {_quoted(text[column - 1:column + 19])})" if column <= len(text) else " at its end"
+    return f"cannot read the LaTeX {_quoted(cut(text, SHOWN))}{where}: {problem}"
+
+
+def _quoted(text):
+    """LaTeX in quotes as written (repr would double every backslash), control characters escaped."""
+    return "'" + printable(text, keep="") + "'"
 
 
 def _unexpected(text, exc, ended):
