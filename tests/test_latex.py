@@ -197,3 +197,19 @@ def test_the_schema_accepts_tex_in_every_expression_field():
         assert list(validator.iter_errors({**claim, "lhs": bad})), bad
     shipped = schema.SHIPPED.read_text(encoding="utf-8")
     assert '"tex"' in shipped
+
+
+def test_the_report_shows_the_latex_beside_the_mathml(tmp_path):
+    from harness.language.spec import build_problem
+    from harness.report import html
+    from harness.report.mathml import claim_math
+
+    document = {"source": {"document": "t", "chapter": 1, "problem": "1", "page": 1},
+                "symbols": {"a": "real", "b": "real"},
+                "claims": [{"id": "c", "kind": "derivation", "text": "t", "steps": [{"tex": r"\frac{a}{b}"}, "a/b"]},
+                           {"id": "d", "kind": "identity", "text": "t", "lhs": {"tex": r"a \cdot b"}, "rhs": "a*b"}]}
+    steps, identity = build_problem(document, tmp_path / "t.yaml").claims
+    entries = claim_math(steps)
+    assert [e.get("tex") for e in entries] == [r"\frac{a}{b}", None] and all(e["mathml"] for e in entries)
+    assert claim_math(identity)[0]["tex"] == r"a \cdot b = a*b"
+    assert [e["tex"] for e in html._math_entries({"math": entries})] == [r"\frac{a}{b}", None]

@@ -108,7 +108,7 @@ def _math_entries(claim):
     for entry in claim.get("math") or []:
         markup = safe_mathml(entry.get("mathml"))
         entries.append({"label": entry.get("label", ""), "field": entry.get("field", ""), "index": entry.get("index"),
-                        "key": entry.get("key"), "mathml": markup, "text": entry.get("text") if markup is None else None,
+                        "key": entry.get("key"), "tex": entry.get("tex"), "mathml": markup, "text": entry.get("text") if markup is None else None,
                         "error": entry.get("error") or (None if markup is not None or entry.get("mathml") is None
                                                         else "MathML refused by the sanitizer"),
                         "failing": False, "chained": False})

@@ -125,7 +125,8 @@ _PART = {"type": "object", "properties": {
         "backend": _TEXT, "strategy": _OPTIONAL_TEXT, "result": _OPTIONAL_TEXT, "seconds": _SECONDS}}}}}
 _MATH = {"type": "object", "properties": {
     "label": _TEXT, "field": _TEXT, "index": {"type": ["integer", "null"], "minimum": 0, "maximum": 10 ** 15},
-    "key": _OPTIONAL_TEXT, "mathml": _OPTIONAL_TEXT, "text": _OPTIONAL_TEXT, "error": _OPTIONAL_TEXT}}
+    "key": _OPTIONAL_TEXT, "mathml": _OPTIONAL_TEXT, "text": _OPTIONAL_TEXT, "error": _OPTIONAL_TEXT,
+    "tex": _OPTIONAL_TEXT}}
 _SOURCE = {"type": "object", "required": ["document", "chapter", "problem", "page"],
            "properties": {key: _SCALAR for key in ("document", "chapter", "problem", "page")}}
 _CLAIM = {"type": "object", "required": ["id", "file", "kind", "expect", "verdict", "ok", "source", "text", "detail"],

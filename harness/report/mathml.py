@@ -334,6 +334,25 @@ def _jet_symbols(table):
     return {symbol: (base.name, order) for symbol, (base, order) in table.jet.items() if order}
 
 
+def _tex(value):
+    return value["tex"] if isinstance(value, dict) and isinstance(value.get("tex"), str) else None
+
+
+def _tex_source(raw, entry):
+    """The LaTeX an entry was written in ({tex: ...} in the spec), shown beside its MathML; else None."""
+    if entry["field"] == "lhs = rhs":
+        sides = [raw.get("lhs"), raw.get("rhs")]
+        if not any(_tex(side) for side in sides):
+            return None
+        return " = ".join(_tex(side) or str(side) for side in sides)
+    value = raw.get(entry["field"])
+    if "key" in entry and isinstance(value, dict):
+        value = value.get(entry["key"])
+    elif "index" in entry and isinstance(value, list) and entry["index"] < len(value):
+        value = value[entry["index"]]
+    return _tex(value)
+
+
 def claim_math(claim) -> list[dict]:
     """Every expression of a parsed claim as MathML entries, in the order of the kind's fields.
 
@@ -353,6 +372,10 @@ def claim_math(claim) -> list[dict]:
         if claim.where:
             entries.append(_entry("where", "where", lambda: renderer.row(*_commas(claim.where)),
                                   source=claim.where))
+        for entry in entries:
+            tex = _tex_source(claim.raw, entry)
+            if tex is not None:
+                entry["tex"] = tex
         return entries
     except Exception as exc:  # the report must never lose a claim over its math
         return [{"field": "", "label": "math", "text": "", "error": f"{type(exc).__name__}: {exc}"[:200]}]
