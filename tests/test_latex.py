@@ -213,3 +213,18 @@ def test_the_report_shows_the_latex_beside_the_mathml(tmp_path):
     assert [e.get("tex") for e in entries] == [r"\frac{a}{b}", None] and all(e["mathml"] for e in entries)
     assert claim_math(identity)[0]["tex"] == r"a \cdot b = a*b"
     assert [e["tex"] for e in html._math_entries({"math": entries})] == [r"\frac{a}{b}", None]
+
+
+def test_e_and_i_are_constants_and_E_and_I_names():
+    table = SymbolTable.build({"x": "real", "E": "positive"}, [], file="t.yaml")
+    parser = ExpressionParser(table)
+    assert parser.expression({"tex": r"e^{i x} + E"}) == parser.expression("exp(I*x) + E")
+    assert parser.expression({"tex": "E"}) == table.names["E"]
+    with pytest.raises(SpecError, match="undeclared name 'I'"):
+        parser.expression({"tex": "I x"})
+
+
+def test_a_power_of_a_parenthesized_argument_is_ambiguous(parser):
+    assert tex(parser, r"\sin^2(x)") == parser.expression("sin(x)**2")
+    with pytest.raises(SpecError, match="ambiguous"):
+        tex(parser, r"\sin(x)^2")

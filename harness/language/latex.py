@@ -24,6 +24,9 @@ SHOWN = 120     # characters of the formula quoted in an error
 HINT = "LaTeX input: see the README's section 'LaTeX input' for the notation"
 FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log"}  # else the name itself
 GREEK = {"varepsilon": "epsilon", "vartheta": "theta", "varrho": "rho", "varphi": "phi"}  # one name each
+# e and i, unless the claim declares them: exp(1) and sqrt(-1), which no declared E or I can shadow
+CONSTANT_LETTERS = {"e": lambda: _call("exp", ast.Constant(value=1)),
+                    "i": lambda: _call("sqrt", ast.Constant(value=-1))}
 ACCENTS = {"dot": "_dot", "ddot": "_ddot", "dddot": "_dddot"}
 HEADS = ("FUNC", "SUM", "INT", "LIM")
 
@@ -152,6 +155,9 @@ class _Translator:
                 continue
             if head == "INT":
                 factor, i = self.integral(elements, i)
+            elif head == "FUNC" and after is not None and self.is_paren(after, scripted=True):
+                self.fail(after, f"{element.children[0]}(x)^n is ambiguous: write {element.children[0]}^n(x) "
+                                 f"or {element.children[0]}(x^n)")
             elif head == "FUNC" and after is not None and self.is_paren(after):
                 factor, i = self.function(element, self.arguments(after.children[0], 1)[0]), i + 2
             else:
@@ -235,7 +241,9 @@ class _Translator:
         """One element: its core, raised to its superscript; a subscript belongs to a name."""
         core, scripts = element.children[0], self.scripts(element)
         name = self.plain_name(element, powered=True)
-        if name is not None:
+        if name in CONSTANT_LETTERS and not self.is_declared(name):
+            value = CONSTANT_LETTERS[name]()
+        elif name is not None:
             value = _name(name)
         elif "sub" in scripts:
             self.fail(element, "only a name takes a subscript")
@@ -296,9 +304,10 @@ class _Translator:
             self.fail(paren, "a list in parentheses is only the arguments of a declared function")
         return [self.expr(arg) for arg in args.children]
 
-    def is_paren(self, element):
+    def is_paren(self, element, scripted=False):
+        """A parenthesized group: bare, or (scripted) with a script, as in (x)^2."""
         core = element.children[0]
-        return isinstance(core, lark.Tree) and core.data == "paren" and len(element.children) == 1
+        return isinstance(core, lark.Tree) and core.data == "paren" and (len(element.children) > 1) == scripted
 
     def call_of(self, element, after):
         """f(x, y) is a call when f is a declared function (not a product f*(x, y))."""
@@ -353,8 +362,7 @@ class _Translator:
 
     def base_name(self, core, bare):
         if _is_token(core, "LETTER"):
-            # e is Euler's number unless the claim declares an e (SymPy syntax writes it E)
-            return "E" if bare and core == "e" and not self.is_declared("e") else str(core)
+            return self.letter(core, bare)
         if _is_token(core, "GREEK", "NAMED"):
             return GREEK.get(core[1:], core[1:])
         if isinstance(core, lark.Tree) and core.data == "word":
@@ -363,6 +371,13 @@ class _Translator:
                 self.fail(core, f"\\mathrm{{{word}}} is not a name")
             return word
         return None
+
+    def letter(self, token, bare):
+        """A letter's name; E and I are names in LaTeX, never SymPy syntax's constants E and I."""
+        name = str(token)
+        if bare and name in ("E", "I") and not self.is_declared(name):
+            self.fail(token, f"undeclared name {name!r} (in LaTeX, Euler's number is e and the imaginary unit i)")
+        return name
 
     def subscript(self, sarg):
         """'' for none; digits join the name (m_1 -> m1); anything else follows an underscore (p_x)."""
