@@ -62,6 +62,8 @@ TWINS = [
     (r"\sum_{n=1}^{N} \frac{1}{n^2}", "Sum(1/n**2, (n, 1, N))"),
     (r"\int_0^{\pi} \sin u \, du", "integrate(sin(u), (u, 0, pi))"),
     (r"\int_a^b f\,dx + 1", "integrate(f, (x, a, b)) + 1"),
+    (r"\int_0^1 \int_0^u x u \, dx \, du", "integrate(integrate(x*u, (x, 0, u)), (u, 0, 1))"),
+    (r"\int x\,dx", "integrate(x, x)"),
     (r"\lim_{u \to 0} \frac{\sin u}{u}", "limit(sin(u)/u, u, 0)"),
     (r"a \cdot b \times x", "a*b*x"),
     (r"\left( a + b \right)^2 - (a - b)", "(a + b)**2 - (a - b)"),
@@ -130,7 +132,7 @@ ERRORS = [
     (r"m_12", "at column 3", "write _{12}"),
     (r"x_{1.5}", "at column 4", "letters and digits"),
     (r"y + \sin", "at column 5", "without its argument"),
-    (r"\sin^{-1} x", "at column 1", r"write \arcsin"),
+    (r"\sin^{-1} x", "at column 1", "an inverse or a reciprocal"),
     (r"\frac{d^2 q}{dt}", "at column 1", "the order of the numerator"),
     (r"\int_0^1 x", "at column 1", "its dx"),
     (r"\begin{pmatrix} x \end{bmatrix}", "at column 19", "closes"),
@@ -228,3 +230,17 @@ def test_a_power_of_a_parenthesized_argument_is_ambiguous(parser):
     assert tex(parser, r"\sin^2(x)") == parser.expression("sin(x)**2")
     with pytest.raises(SpecError, match="ambiguous"):
         tex(parser, r"\sin(x)^2")
+
+
+def test_a_latex_error_in_a_spec_names_the_file_the_claim_and_the_field(tmp_path):
+    from harness.language.spec import build_problem
+
+    source = {"document": "t", "chapter": 1, "problem": "1", "page": 1}
+    for field, value, expected in [("lhs", {"tex": r"\frac{g}{l} \sinn\theta"}, "field 'lhs'"),
+                                   ("given", {"w": {"tex": r"\def\w{1}"}}, "field 'given.w'")]:
+        claim = {"id": "c", "kind": "identity", "text": "t", "lhs": "g", "rhs": "l", field: value}
+        document = {"source": source, "symbols": {"g": "positive", "l": "positive", "theta": "real"}, "claims": [claim]}
+        with pytest.raises(SpecError) as error:
+            build_problem(document, tmp_path / "spec.yaml")
+        message = str(error.value)
+        assert "spec.yaml" in message and "claim 'c'" in message and expected in message and "at column" in message

@@ -215,15 +215,22 @@ class _Translator:
         if "sup" in scripts:
             power = self.script(scripts["sup"])
             if isinstance(power, ast.UnaryOp):
-                self.fail(element, f"{core}^{{-1}} is ambiguous: write \\arc{name[:3]} or 1/{core}")
+                self.fail(element, f"{core}^{{-n}} is ambiguous (an inverse or a reciprocal): write the inverse "
+                                   f"function, or 1/{core}")
             result = _binop(result, ast.Pow(), power)
         return result
 
     def integral(self, elements, i):
         """\\int_a^b f\\,dx: (the integral, the index after dx). Without limits, integrate(f, x)."""
-        element = elements[i]
-        end = next((j for j in range(i + 1, len(elements) - 1)
-                    if self.is_letter(elements[j], "d") and self.plain_name(elements[j + 1])), None)
+        element, end, inner = elements[i], None, 0
+        for j in range(i + 1, len(elements) - 1):  # the dx of each inner integral comes first
+            if self.head(elements[j]) == "INT":
+                inner += 1
+            elif self.is_letter(elements[j], "d") and self.plain_name(elements[j + 1]):
+                if not inner:
+                    end = j
+                    break
+                inner -= 1
         if end is None or end == i + 1:
             self.fail(element, r"an integral needs its integrand and its dx: \int_a^b f\,dx")
         body, variable = self.sequence(elements[i + 1:end]), _name(self.plain_name(elements[end + 1]))
