@@ -244,3 +244,8 @@ def test_a_latex_error_in_a_spec_names_the_file_the_claim_and_the_field(tmp_path
             build_problem(document, tmp_path / "spec.yaml")
         message = str(error.value)
         assert "spec.yaml" in message and "claim 'c'" in message and expected in message and "at column" in message
+
+
+def test_a_long_sum_is_not_deep_nesting(parser):
+    terms = [f"x^{{{n}}}" for n in range(1, 121)]
+    assert tex(parser, " + ".join(terms)) == parser.expression(" + ".join(f"x**{n}" for n in range(1, 121)))

@@ -29,6 +29,7 @@ CONSTANT_LETTERS = {"e": lambda: _call("exp", ast.Constant(value=1)),
                     "i": lambda: _call("sqrt", ast.Constant(value=-1))}
 ACCENTS = {"dot": "_dot", "ddot": "_ddot", "dddot": "_dddot"}
 HEADS = ("FUNC", "SUM", "INT", "LIM")
+BINARY = {"add": ast.Add, "sub": ast.Sub, "mul": ast.Mult, "div": ast.Div}
 
 
 @functools.lru_cache(maxsize=1)
@@ -128,14 +129,18 @@ class _Translator:
             self.depth -= 1
 
     def _expr(self, tree):
-        rule = tree.data
-        if rule == "implicit":
+        if tree.data == "implicit":
             return self.sequence(tree.children)
-        if rule == "neg":
+        if tree.data == "neg":
             return ast.UnaryOp(op=ast.USub(), operand=self.expr(tree.children[0]))
-        left, right = self.expr(tree.children[0]), self.expr(tree.children[-1])
-        op = {"add": ast.Add, "sub": ast.Sub, "mul": ast.Mult, "div": ast.Div}[rule]
-        return _binop(left, op(), right)
+        spine = []  # a + b + c is left-recursive: walked in a loop, so a long sum is not deep nesting
+        while isinstance(tree, lark.Tree) and tree.data in BINARY:
+            spine.append(tree)
+            tree = tree.children[0]
+        value = self.expr(tree)
+        for node in reversed(spine):
+            value = _binop(value, BINARY[node.data](), self.expr(node.children[-1]))
+        return value
 
     def sequence(self, elements):
         """An implicit product. A function's argument is, in parentheses, the group right after it;
