@@ -249,3 +249,25 @@ def test_a_latex_error_in_a_spec_names_the_file_the_claim_and_the_field(tmp_path
 def test_a_long_sum_is_not_deep_nesting(parser):
     terms = [f"x^{{{n}}}" for n in range(1, 121)]
     assert tex(parser, " + ".join(terms)) == parser.expression(" + ".join(f"x**{n}" for n in range(1, 121)))
+
+
+def test_the_grammar_has_no_conflict():
+    """LALR with no shift/reduce conflict (lark would resolve one silently as a shift): one tree or an error."""
+    import logging
+
+    import lark
+
+    records = []
+    handler = logging.Handler()
+    handler.emit = records.append
+    lark.logger.addHandler(handler)
+    level, lark.logger.level = lark.logger.level, logging.DEBUG
+    try:
+        grammar = (latex.Path(latex.__file__).with_name("latex.lark")).read_text(encoding="utf-8")
+        lark.Lark(grammar, parser="lalr", debug=True)
+        lark.Lark("start: e\ne: e \"+\" e | \"a\"\n", parser="lalr", debug=True)  # the check sees a conflict
+    finally:
+        lark.logger.removeHandler(handler)
+        lark.logger.setLevel(level)
+    conflicts = [r.getMessage() for r in records if "conflict" in r.getMessage()]
+    assert len(conflicts) == 1 and "PLUS" in conflicts[0], conflicts
