@@ -1,4 +1,4 @@
-"""The claimcheck command: run, lint, kinds, schema."""
+"""The claimcheck command: run, lint, new, report, cache, kinds, schema."""
 
 from __future__ import annotations
 
@@ -14,10 +14,11 @@ from pathlib import Path
 
 import click
 from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from rich.table import Table
 from rich.text import Text
 
+from harness import config as project_config
 from harness.language import schema
 from harness.language.errors import SpecError, printable
 from harness.language.kinds import all_kinds
@@ -60,11 +61,15 @@ def _load(paths):
     return problems
 
 
-def _select(problems, pattern, kind):
+def _matches(claim_id, pattern):
+    """A substring of the id, or a glob over the whole id when the pattern has a wildcard."""
+    return fnmatch.fnmatch(claim_id, pattern) if any(ch in pattern for ch in "*?[") else pattern in claim_id
+
+
+def _select(problems, patterns, kind):
     claims = [c for p in problems for c in p.claims]
-    if pattern:
-        wildcard = any(ch in pattern for ch in "*?[")
-        claims = [c for c in claims if (fnmatch.fnmatch(c.global_id, pattern) if wildcard else pattern in c.global_id)]
+    if patterns:
+        claims = [c for c in claims if any(_matches(c.global_id, pattern) for pattern in patterns)]
     if kind:
         claims = [c for c in claims if c.kind == kind]
     return claims
@@ -108,10 +113,56 @@ _cache_dir_option = click.option(
     help=f"The verdict cache's folder (default: {CACHE_DIRECTORY} at the project root).")
 
 
+class _Jobs(click.ParamType):
+    """A number of jobs, or "auto" for one per CPU."""
+
+    name = "N|auto"
+
+    def convert(self, value, param, ctx):
+        if value == "auto" or isinstance(value, int):
+            return project_config.jobs(value)
+        return click.IntRange(1, 64).convert(value, param, ctx)
+
+
+# What each command takes from [tool.claimcheck]: its key -> the command's parameter.
+_CONFIGURED = {
+    "run": {"paths": "paths", "jobs": "jobs", "timeout": "timeout", "samples": "samples", "seed": "seed",
+            "backend": "backend", "json": "json_path", "junit": "junit_path", "html": "html_dir",
+            "cache_dir": "cache_dir"},
+    "lint": {"paths": "paths"},
+    "cache": {},
+}
+
+
+def _default_map(table):
+    """click's defaults per command from the project's table (the command line still wins)."""
+    defaults = {command: {param: table.get(key) for key, param in keys.items() if table.get(key) is not None}
+                for command, keys in _CONFIGURED.items()}
+    if table.get("cache_dir"):
+        defaults["cache"] = {"clear": {"cache_dir": table.get("cache_dir")}}
+    return defaults
+
+
 @click.group(cls=_Main)
 @click.version_option(package_name="claimcheck")
-def main():
-    """Check the claims of physics texts, written as YAML specs, with computer algebra and sampling."""
+@click.option("--color/--no-color", default=None,
+              help="Colour the output even when it is not a terminal, or never (NO_COLOR=1 means never, too).")
+@click.pass_context
+def main(ctx, color):
+    """Check the claims of physics texts, written as YAML specs, with computer algebra and sampling.
+
+    Defaults come from the [tool.claimcheck] table of the project's pyproject.toml (see the README's
+    Configuration), then from the built-in ones; an option on the command line wins over both."""
+    global err, out
+    if color is not None:  # --no-color: no styles at all, on a terminal too (rich's no_color keeps bold)
+        style = {"force_terminal": True, "no_color": False} if color else {"color_system": None}
+        err, out = Console(stderr=True, highlight=False, **style), Console(highlight=False, **style)
+    try:
+        table = project_config.load()
+    except project_config.ConfigError as exc:
+        err.print(Text(printable(f"configuration error: {exc}", keep=""), style="red"), soft_wrap=True)
+        sys.exit(SPEC_ERROR)
+    ctx.default_map = _default_map(table)
 
 
 @main.command()
@@ -122,14 +173,18 @@ def main():
 @click.option("--samples", default=DEFAULTS.samples, show_default=True, type=click.IntRange(1, 100_000), help="Valid sample points per claim.")
 @click.option("--seed", default=DEFAULTS.seed, show_default=True, type=int, help="Seed of the sampler (runs are reproducible).")
 @click.option("--timeout", default=DEFAULTS.timeout, show_default=True, type=click.FloatRange(min=0.5), help="Seconds per claim.")
-@click.option("--jobs", "-j", default=DEFAULT_JOBS, show_default=True, type=click.IntRange(1, 64), help="Claims checked at once.")
-@click.option("-k", "pattern", help="Only claims whose id (file stem/claim id) contains this, or matches this glob.")
+@click.option("--jobs", "-j", default=DEFAULT_JOBS, show_default=True, type=_Jobs(),
+              help="Claims checked at once; auto: one per CPU.")
+@click.option("-k", "patterns", multiple=True, metavar="PATTERN",
+              help="Only claims whose id (file stem/claim id) contains PATTERN, or matches it as a glob "
+                   "(with * ? [ ]); repeat -k for several, a claim matching any. Unlike pytest's -k, there "
+                   "are no and/or/not expressions.")
 @click.option("--kind", type=click.Choice(sorted(all_kinds())), help="Only claims of this kind.")
 @click.option("--backend", type=click.Choice(BACKEND_CHOICES), default=DEFAULT_BACKEND, show_default=True,
               help="The computer algebra: SymPy, Maxima, or both (both: every installed one).")
 @_cache_dir_option
 @click.option("--no-cache", is_flag=True, help="Check every claim again; neither read nor write the cache.")
-def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pattern, kind, backend, cache_dir, no_cache):
+def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, patterns, kind, backend, cache_dir, no_cache):
     """Check the claims under PATHS (default: problems/)."""
     from harness import backends
     from harness.report import json_report as reports
@@ -144,18 +199,13 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
         sys.exit(SPEC_ERROR)
     notice = backends.notice(chosen) if backend == "both" else None  # said once, with the summary
     problems = _load(paths)
-    claims = _select(problems, pattern, kind)
+    claims = _select(problems, patterns, kind)
     if not claims:
-        _nothing_selected(problems, pattern, kind)
+        _nothing_selected(problems, patterns, kind)
     settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=chosen)
     start = time.perf_counter()
-    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                  TextColumn("{task.fields[last]}", markup=False), console=err, transient=True) as progress:
-        task = progress.add_task("checking", total=len(claims), last="")
-        with _opened_cache(cache_dir, no_cache) as cache:
-            results = run_claims(claims, settings, jobs, cache=cache,
-                                 on_done=lambda r: progress.update(task, advance=1,
-                                                                   last=printable(f"{r['id']}: {r['verdict']}", keep="")))
+    with _opened_cache(cache_dir, no_cache) as cache, _hypothesis_home(cache), _progress(len(claims)) as done:
+        results = run_claims(claims, settings, jobs, cache=cache, on_done=done)
     seconds = time.perf_counter() - start
     unchecked = sum(len(p.unchecked) for p in problems)
     report = reports.json_report(results, settings=settings, seconds=seconds, unchecked=unchecked, notice=notice)
@@ -189,6 +239,54 @@ def _opened_cache(cache_dir, no_cache):
         cache.close()
 
 
+@contextlib.contextmanager
+def _hypothesis_home(cache):
+    """hypothesis keeps its files under the verdict cache, or in a temporary folder: never in the current one."""
+    from hypothesis.configuration import set_hypothesis_home_dir
+    with contextlib.ExitStack() as stack:
+        home = cache.directory / "hypothesis" if cache is not None else stack.enter_context(tempfile.TemporaryDirectory())
+        set_hypothesis_home_dir(home)
+        try:
+            yield
+        finally:
+            set_hypothesis_home_dir(None)
+
+
+PLAIN_EVERY = 30.0  # seconds between two progress lines when stderr is not a terminal (a CI log)
+
+
+@contextlib.contextmanager
+def _progress(total):
+    """on_done for the runner: a bar with an ETA on a terminal, else plain lines (about every 5% or 30 s, and
+    one line per mismatch as it happens). Nothing here runs a thread: the runner forks its workers."""
+    if err.is_terminal:
+        with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                      TimeRemainingColumn(), TextColumn("{task.fields[last]}", markup=False), console=err,
+                      transient=True, auto_refresh=False) as progress:
+            task = progress.add_task("checking", total=total, last="")
+
+            def advance(r):
+                progress.update(task, advance=1, last=printable(f"{r['id']}: {r['verdict']}", keep=""))
+                progress.refresh()
+            yield advance
+        return
+    state = {"done": 0, "mismatches": 0, "said": time.monotonic(), "start": time.monotonic()}
+    every = max(1, total // 20)
+
+    def line(r):
+        state["done"] += 1
+        if not r["ok"]:
+            state["mismatches"] += 1
+            err.print(Text(printable(f"mismatch: {r['id']}: {r['verdict']}, expected {expectation(r['expect'])}",
+                                     keep="")), soft_wrap=True)
+        now = time.monotonic()
+        if state["done"] % every == 0 or state["done"] == total or now - state["said"] >= PLAIN_EVERY:
+            state["said"] = now
+            err.print(f"checked {state['done']}/{total} claims, {state['mismatches']} mismatch(es), "
+                      f"{now - state['start']:.0f} s", soft_wrap=True)
+    yield line
+
+
 def _cache_folder(cache_dir):
     from harness.cache import default_directory
     return Path(cache_dir) if cache_dir else default_directory()
@@ -212,9 +310,10 @@ def cache_clear(cache_dir):
         out.print(Text(printable(f"cleared {store.clear()} result(s) from {store.directory}", keep="")), soft_wrap=True)
 
 
-def _nothing_selected(problems, pattern, kind):
+def _nothing_selected(problems, patterns, kind):
     """An empty selection is not a success: exit 5, as pytest does when it collects no test."""
-    chosen = " and ".join(w for w in (pattern and f"-k {pattern!r}", kind and f"--kind {kind}") if w)
+    chosen = " and ".join(w for w in (patterns and " ".join(f"-k {p!r}" for p in patterns),
+                                      kind and f"--kind {kind}") if w)
     if not problems:
         message = "no claim to check: no spec file (*.yaml, *.yml) under the given paths"
     elif chosen:
@@ -307,6 +406,63 @@ def lint(paths):
     if not n:
         _nothing_selected(problems, None, None)
     out.print(f"{len(problems)} file(s), {n} claim(s): all valid")
+
+
+SKELETON = Path(__file__).parent / "language" / "skeleton.yaml"  # the body of a new problem file
+
+
+@main.command()
+@click.argument("problem")
+@click.option("--document", help="The source document (default: the one document of the library's files).")
+@click.option("--chapter", type=click.IntRange(0), help="The chapter (default: PROBLEM's number before the dot).")
+@click.option("--page", type=click.IntRange(1), default=1, show_default=True, help="The page the problem starts on.")
+@click.option("--title", help="The problem's title; it also names the file.")
+@click.option("--root", type=click.Path(file_okay=False), default="problems", show_default=True,
+              help="The library's folder.")
+def new(problem, document, chapter, page, title, root):
+    """Write a skeleton spec file for PROBLEM (such as 5.15) in its chapter's folder of the library."""
+    import re
+
+    import yaml
+    root = Path(root)
+    documents = _library_documents(root)
+    if document is None:
+        if len(documents) != 1:
+            raise click.UsageError(f"give --document: the library under {root} has "
+                                   f"{'no' if not documents else len(documents)} document(s)")
+        document = next(iter(documents))
+    if chapter is None:
+        head = problem.split(".")[0]
+        if not head.isdigit():
+            raise click.UsageError(f"give --chapter: {problem!r} does not start with a chapter number")
+        chapter = int(head)
+    slug = re.sub(r"[^a-z0-9]+", "-", (title or "").lower()).strip("-")
+    name = f"{problem}-{'-'.join(slug.split('-')[:6])}" if slug else problem
+    path = root / documents.get(document, document) / f"ch{chapter:02d}" / f"{name}.yaml"
+    if path.exists():
+        raise click.UsageError(f"{path} exists already: claimcheck new never overwrites a file")
+    header = yaml.safe_dump({"source": {"document": document, "chapter": chapter, "problem": problem, "page": page},
+                             "title": title or f"TODO: the title of problem {problem}"},
+                            sort_keys=False, default_flow_style=None, allow_unicode=True, width=120)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(header + SKELETON.read_text(encoding="utf-8"), encoding="utf-8")
+    out.print(Text(printable(f"wrote {path}: edit it, then `claimcheck lint {path}` and `claimcheck run {path}`",
+                             keep="")), soft_wrap=True)
+
+
+def _library_documents(root):
+    """document name -> its folder under root, from the first spec file of each folder."""
+    import yaml
+    found = {}
+    for folder in sorted(p for p in root.iterdir() if p.is_dir()) if root.is_dir() else ():
+        first = next(iter(sorted(folder.rglob("*.yaml"))), None)
+        try:
+            source = yaml.safe_load(first.read_text(encoding="utf-8"))["source"] if first else None
+        except (OSError, yaml.YAMLError, TypeError, KeyError):
+            continue
+        if isinstance(source, dict) and isinstance(source.get("document"), str):
+            found.setdefault(source["document"], folder.name)
+    return found
 
 
 @main.command()

@@ -42,21 +42,61 @@ SUFFIXES = (".yaml", ".yml")
 
 def pytest_addoption(parser):
     group = parser.getgroup("claimcheck", "claimcheck claims (YAML specs collected as tests)")
-    group.addoption("--claim-samples", type=int, default=DEFAULTS.samples, metavar="N",
+    group.addoption("--claim-samples", type=int, metavar="N",
                     help=f"valid sample points per claim (default {DEFAULTS.samples})")
-    group.addoption("--claim-seed", type=int, default=DEFAULTS.seed, metavar="N",
+    group.addoption("--claim-seed", type=int, metavar="N",
                     help=f"seed of the sampler (default {DEFAULTS.seed}; the same seed gives the same verdicts)")
-    group.addoption("--claim-timeout", type=float, default=DEFAULTS.timeout, metavar="S",
+    group.addoption("--claim-timeout", type=float, metavar="S",
                     help=f"seconds per claim (default {DEFAULTS.timeout:g}); a claim that runs over is inconclusive")
-    group.addoption("--claim-backend", choices=BACKEND_CHOICES, default=DEFAULT_BACKEND,
+    group.addoption("--claim-backend", choices=BACKEND_CHOICES,
                     help=f"the computer algebra (default {DEFAULT_BACKEND}: every installed backend)")
     group.addoption("--claim-cache-dir", metavar="DIR", default=os.environ.get(CACHE_DIRECTORY_ENV),
                     help=f"the verdict cache's folder (default: ${CACHE_DIRECTORY_ENV}, else {CACHE_DIRECTORY} in the rootdir)")
     group.addoption("--claim-no-cache", action="store_true",
                     help="check every claim again; neither read nor write the verdict cache")
+    for key in SETTINGS:
+        parser.addini(f"claimcheck_{key}", default="",
+                      help=f"the default of --claim-{key.replace('_', '-')}; else [tool.claimcheck] {key}")
     parser.addini("claimcheck_paths", type="paths", default=[],
                   help="folders whose YAML specs are collected as claims, relative to the configuration file "
                        "(default none: only spec files named on the command line)")
+
+
+# The settings of a claim's run: each is an option (--claim-samples), an ini option (claimcheck_samples) and a
+# key of [tool.claimcheck] (harness.config), in that order of precedence, then the built-in default.
+SETTINGS = {"samples": (int, DEFAULTS.samples), "seed": (int, DEFAULTS.seed), "timeout": (float, DEFAULTS.timeout),
+            "backend": (str, DEFAULT_BACKEND), "cache_dir": (str, None)}
+_TABLE = pytest.StashKey[dict]()
+
+
+def setting(config, key):
+    convert, default = SETTINGS[key]
+    value = config.getoption(f"claim_{key}")
+    source = f"--claim-{key.replace('_', '-')}"
+    if value is None and config.getini(f"claimcheck_{key}") != "":
+        value, source = config.getini(f"claimcheck_{key}"), f"the ini option claimcheck_{key}"
+    if value is None:
+        value, source = _table(config).get(key), f"[tool.claimcheck] {key}"
+    if value is None:
+        return default
+    try:
+        value = convert(value)
+    except ValueError:
+        raise pytest.UsageError(f"{source}: {value!r} is not a valid {convert.__name__}") from None
+    if key == "backend" and value not in BACKEND_CHOICES:
+        raise pytest.UsageError(f"{source}: {value!r} is not one of {', '.join(BACKEND_CHOICES)}")
+    return value
+
+
+def _table(config):
+    """The project's [tool.claimcheck] table, found from the rootdir up (read once, when a claim needs it)."""
+    if _TABLE not in config.stash:
+        from harness import config as project_config
+        try:
+            config.stash[_TABLE] = project_config.load(Path(config.rootpath)).values
+        except project_config.ConfigError as exc:
+            raise pytest.UsageError(str(exc)) from None
+    return config.stash[_TABLE]
 
 
 _SLOTS, _BACKENDS, _FOLDERS = pytest.StashKey[object](), pytest.StashKey[tuple](), pytest.StashKey[list]()
@@ -72,7 +112,7 @@ def _backends(config):
     if _BACKENDS not in config.stash:
         from harness import backends
         try:  # a named backend that is not installed is a usage error
-            config.stash[_BACKENDS] = backends.choose(config.getoption("claim_backend"))
+            config.stash[_BACKENDS] = backends.choose(setting(config, "backend"))
         except backends.BackendUnavailable as exc:
             raise pytest.UsageError(str(exc)) from None
     return config.stash[_BACKENDS]
@@ -97,7 +137,7 @@ def _cache(config):
         return None
     if _CACHE not in config.stash:
         from harness.cache import ResultCache
-        folder = config.getoption("claim_cache_dir") or config.rootpath / CACHE_DIRECTORY
+        folder = setting(config, "cache_dir") or config.rootpath / CACHE_DIRECTORY
         config.stash[_CACHE] = ResultCache(Path(folder))
     return config.stash[_CACHE]
 
@@ -187,9 +227,8 @@ class ClaimItem(pytest.Item):
     def runtest(self):
         from harness.runner import run_claims
 
-        option = self.config.getoption
-        settings = Settings(samples=option("claim_samples"), seed=option("claim_seed"),
-                            timeout=option("claim_timeout"), backends=_backends(self.config))
+        settings = Settings(samples=setting(self.config, "samples"), seed=setting(self.config, "seed"),
+                            timeout=setting(self.config, "timeout"), backends=_backends(self.config))
         (result,) = run_claims([self.claim], settings, jobs=1, slots=_slots(self.config, settings),
                                cache=_cache(self.config))
         self.result = result

@@ -15,7 +15,7 @@ ROOT = Path(__file__).parent.parent
 # of a layer); never a higher layer, nor another unit of its own layer.
 LAYERS = [
     ("harness.settings", "harness.limits"),
-    ("harness.language",),
+    ("harness.language", "harness.config"),
     ("harness.numeric", "checks"),
     ("harness.backends",),
     ("harness.engine", "harness.cache"),
