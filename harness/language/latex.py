@@ -20,6 +20,8 @@ import lark
 from harness.language.errors import SpecError, cut, printable
 
 MAX_DEPTH = 60  # nesting of groups ({...}, (...), \frac, ...): the whitelist parser's visitor recurses
+# Python's int() reads at most 4300 digits; the whitelist parser's own bound on numbers is lower still
+MAX_DIGITS = 4000
 SHOWN = 120     # characters of the formula quoted in an error
 HINT = "LaTeX input: see the README's section 'LaTeX input' for the notation"
 FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log"}  # else the name itself
@@ -298,6 +300,8 @@ class _Translator:
     def number(self, token):
         """An integer, or a decimal kept exact (9.8 is 98/10), as SymPy syntax does."""
         whole, _, decimals = str(token).partition(".")
+        if len(whole + decimals) > MAX_DIGITS:
+            self.fail(token, f"a number of more than {MAX_DIGITS} digits is too large")
         if not decimals:
             return ast.Constant(value=int(whole))
         return _binop(ast.Constant(value=int(whole + decimals)), ast.Div(), ast.Constant(value=10 ** len(decimals)))
