@@ -53,7 +53,10 @@ def translate(text, is_declared, is_function):
         ended = isinstance(exc, lark.exceptions.UnexpectedEOF) or getattr(getattr(exc, "token", None), "type", "") == "$END"
         column = len(text) + 1 if ended else exc.column
         raise SpecError(_located(text, column, _unexpected(text, exc, ended)), hint=HINT) from None
-    return [_Translator(text, is_declared, is_function).expr(side) for side in tree.children]
+    try:
+        return [_Translator(text, is_declared, is_function).expr(side) for side in tree.children]
+    except RecursionError:  # MAX_DEPTH counts groups; this catches any other nesting (\dot{\dot{...}})
+        raise SpecError(_located(text, None, "nested too deeply"), hint=HINT) from None
 
 
 def _located(text, column, problem):
