@@ -130,6 +130,7 @@ _CONFIGURED = {
             "backend": "backend", "json": "json_path", "junit": "junit_path", "html": "html_dir",
             "cache_dir": "cache_dir"},
     "lint": {"paths": "paths"},
+    "explain": {"paths": "paths", "timeout": "timeout", "samples": "samples", "seed": "seed", "backend": "backend"},
     "cache": {},
 }
 
@@ -406,6 +407,78 @@ def lint(paths):
     if not n:
         _nothing_selected(problems, None, None)
     out.print(f"{len(problems)} file(s), {n} claim(s): all valid")
+
+
+EXPLAIN_WIDTH = 600  # characters of one parsed field that `explain` shows
+
+
+@main.command()
+@click.argument("claim_id")
+@click.argument("paths", nargs=-1, type=click.Path())
+@click.option("--samples", default=DEFAULTS.samples, show_default=True, type=click.IntRange(1, 100_000))
+@click.option("--seed", default=DEFAULTS.seed, show_default=True, type=int)
+@click.option("--timeout", default=DEFAULTS.timeout, show_default=True, type=click.FloatRange(min=0.5))
+@click.option("--backend", type=click.Choice(BACKEND_CHOICES), default=DEFAULT_BACKEND, show_default=True)
+def explain(claim_id, paths, samples, seed, timeout, backend):
+    """Check one claim (CLAIM_ID: file stem/claim id, or a unique part of it) and show why its verdict is what it
+    is: its parsed fields, each backend's strategies and residue, the sample points, the counterexample."""
+    from harness import backends
+    from harness.language.verdicts import MEANINGS, Verdict
+    from harness.runner import run_claims
+    claims = [c for p in _load(paths) for c in p.claims]
+    chosen = [c for c in claims if c.global_id == claim_id] or [c for c in claims if claim_id in c.global_id]
+    if len(chosen) != 1:
+        found = ", ".join(c.global_id for c in chosen[:10]) if chosen else "none"
+        raise click.UsageError(printable(f"{claim_id!r} names {len(chosen)} claims, not one ({found})", keep=""))
+    claim = chosen[0]
+    try:
+        settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=backends.choose(backend))
+    except backends.BackendUnavailable as exc:
+        raise click.UsageError(str(exc)) from None
+    _show_claim(claim)
+    (result,) = run_claims([claim], settings, jobs=1)
+    verdict = Verdict(result["verdict"])
+    out.print(Text(f"\nverdict: {verdict}", style="bold") + Text(
+        f" ({MEANINGS[verdict]}); expected: {expectation(claim.expect)}, so {'ok' if result['ok'] else 'a MISMATCH'}"),
+        soft_wrap=True)
+    out.print(Text(printable(result["detail"] or "")), soft_wrap=True)
+    for index, part in enumerate(result["steps"] or []):
+        _show_part(index, part)
+
+
+def _show_claim(claim):
+    from harness.language.jet import evaluate_all
+    source = claim.problem.source
+    lines = [f"{claim.global_id} ({claim.kind}) in {claim.file}",
+             f"source: {source['document']}, chapter {source['chapter']}, problem {source['problem']}, "
+             f"page {source['page']}", f"text: {claim.text}"]
+    lines += [f"{label}: {value}" for label, value in (("note", claim.note), ("erratum", claim.erratum)) if value]
+    lines.append("fields, with `given` substituted and derivatives carried out:")
+    for name, value in evaluate_all(claim.fields).items():
+        if value is not None:
+            text = str(value)
+            lines.append(f"  {name}: {text[:EXPLAIN_WIDTH]}{' ...' if len(text) > EXPLAIN_WIDTH else ''}")
+    for line in lines:
+        out.print(Text(printable(line)), soft_wrap=True)
+
+
+def _show_part(index, part):
+    from harness.language.verdicts import describe_counterexample, describe_point
+    from harness.settings import backend_title
+    lines = [f"\n{index + 1}. {part['label']}: {part['verdict']}"]
+    for attempt in part.get("symbolic") or []:
+        how = f" by {attempt['strategy']}" if attempt.get("strategy") else ""
+        lines.append(f"   {backend_title(attempt['backend'])}: {attempt['result']}{how} in {attempt['seconds']:.2f} s")
+        if attempt.get("residue"):
+            residue = attempt["residue"].removeprefix("residue: ")
+            lines.append(f"     what it could not reduce: {residue[:EXPLAIN_WIDTH]}")
+    if part.get("counterexample"):
+        lines.append(f"   counterexample: {describe_counterexample(part['counterexample'])}")
+        lines += [f"     with {f}" for f in part["counterexample"].get("functions") or []]
+    examples = "; ".join(describe_point(p, empty="(no free symbols)") for p in part.get("examples") or [])
+    lines.append(f"   {part.get('valid_samples', 0)} valid sample point(s)" + (f", e.g. {examples}" if examples else ""))
+    for line in lines:
+        out.print(Text(printable(line)), soft_wrap=True)
 
 
 SKELETON = Path(__file__).parent / "language" / "skeleton.yaml"  # the body of a new problem file

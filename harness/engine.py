@@ -155,7 +155,7 @@ class Engine:
         return {s: known[s] for s in sorted(free, key=lambda s: s.name)}
 
     def _counterexample(self, result, families, n_pairs):
-        point = {s.name: numeric.show(v) for s, v in result.point.items() if "." not in s.name}
+        point = _shown(result.point)
         example = {"point": point, "lhs": result.info["lhs"], "rhs": result.info["rhs"]}
         if n_pairs > 1:
             example["component"] = result.info["component"]
@@ -169,7 +169,8 @@ class Engine:
         zero = [r for r in proofs.values() if r.result == "zero"]
         nonzero = [r for r in proofs.values() if r.result == "nonzero"]
         part = Part(label, Verdict.INCONCLUSIVE, symbolic=[r.as_dict() for r in proofs.values()],
-                    valid_samples=found.valid, proved_by=[r.backend for r in zero])
+                    valid_samples=found.valid, proved_by=[r.backend for r in zero],
+                    examples=[_shown(point) for point in found.examples])
         if zero and nonzero:
             part.verdict = Verdict.CONFLICT
             part.detail = (f"{_by(zero)} reduces the difference to 0, but {_by(nonzero)} to the nonzero constant "
@@ -249,7 +250,7 @@ class Engine:
         found = sampling.search(probe, declarations, samples=self.settings.samples, seed_value=self.seed, shrink=False)
         part = Part(label, Verdict.INCONCLUSIVE, symbolic=symbolic_info, valid_samples=found.valid)
         if found.point is not None:  # one point where it is nonzero proves that it is not identically zero
-            point = {s.name: numeric.show(v) for s, v in found.point.items() if "." not in s.name}
+            point = _shown(found.point)
             witness = f"nonzero, e.g. {found.info['value']} at {describe_point(point, empty='any point')}"
             if zero:
                 part.verdict = Verdict.CONFLICT
@@ -265,6 +266,11 @@ class Engine:
             part.verdict, part.detail = Verdict.REFUTED, "zero at every sample point"
             part.counterexample = {"point": {}, "lhs": "0", "rhs": "nonzero"}
         return part
+
+
+def _shown(point):
+    """A sample point as the reports show it: the declared names only (not the coefficients of a function family)."""
+    return {s.name: numeric.show(v) for s, v in point.items() if "." not in s.name}
 
 
 def _by(results):

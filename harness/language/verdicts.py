@@ -17,6 +17,19 @@ class Verdict(StrEnum):
 
 HOLDS = (Verdict.PROVED, Verdict.NUMERIC)
 
+# What each verdict means, in the words of `claimcheck explain` and the README's Verdicts.
+MEANINGS = {
+    Verdict.PROVED: "a computer algebra system reduced the difference of the two sides to 0, and no sample "
+                    "point contradicts it",
+    Verdict.NUMERIC: "no computer algebra system could reduce the difference to 0, but every valid sample point "
+                     "agrees: strong evidence, not a proof",
+    Verdict.REFUTED: "a sample point where the two sides differ, confirmed at raised precision",
+    Verdict.CONFLICT: "a computer algebra system reduces the difference to 0 but a confirmed sample point "
+                      "contradicts it (or two systems disagree): a backend or a declaration is wrong",
+    Verdict.INCONCLUSIVE: "no proof and too few valid sample points, or out of time",
+    Verdict.ERROR: "the spec could not be evaluated",
+}
+
 
 def is_ok(expect: bool, verdict: Verdict) -> bool:
     return verdict in HOLDS if expect else verdict == Verdict.REFUTED
@@ -48,11 +61,12 @@ class Part:
     symbolic: list = field(default_factory=list)  # per backend: result, strategy, seconds
     valid_samples: int = 0
     proved_by: list | None = None  # an equality: the backends that reduced it to 0 (None: not an equality)
+    examples: list = field(default_factory=list)  # a few valid sample points, name -> value
 
     def as_dict(self) -> dict:
         return {"label": self.label, "verdict": str(self.verdict), "detail": self.detail,
                 "counterexample": self.counterexample, "symbolic": self.symbolic,
-                "valid_samples": self.valid_samples, "proved_by": self.proved_by}
+                "valid_samples": self.valid_samples, "proved_by": self.proved_by, "examples": self.examples}
 
 
 @dataclass

@@ -9,7 +9,7 @@ claim "for every f" is tested on many different concrete f.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from fractions import Fraction
 from itertools import combinations_with_replacement
 from typing import Any
@@ -21,6 +21,7 @@ from hypothesis.errors import HypothesisException
 
 from harness.language.symbols import Declaration
 
+EXAMPLES = 3   # valid points a search keeps, to show what was tried
 GRID = 10_000  # reals are drawn on a grid of 1e-4: no subnormal trouble, exact in decimal
 # Values a counterexample shrinks to first, so that it reads "a = 1, b = 2", not "a = 0.0001".
 SIMPLE = [Fraction(v) for v in (1, 2, "1/2", -1, 3, -2, "3/2", "-1/2", 0, 4, -3, 5, "1/4", -4, -5)]
@@ -234,6 +235,7 @@ class SearchResult:
     needed: int = 0             # valid points the engine asks for (fewer when the domain is small)
     counterexample: dict | None = None  # the point as the report shows it
     rests_on_integral: bool = False     # the values came from quadratures: a counterexample may be a missed peak
+    examples: list = field(default_factory=list)  # the first valid points, for `claimcheck explain`
 
 
 def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: bool = True,
@@ -248,7 +250,7 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
     special = special or {}
     strategy = (st.tuples(*[strategy_for(declarations[s], special.get(s, ())) for s in symbols])
                 if symbols else st.just(()))
-    counted = {"valid": 0}
+    counted, examples = {"valid": 0}, []
 
     def check(values):
         point = dict(zip(symbols, values))
@@ -258,6 +260,8 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
         if outcome is not True:
             raise _Found(point, outcome)
         counted["valid"] += 1
+        if len(examples) < EXAMPLES:
+            examples.append(point)
 
     runner = settings(max_examples=max(1, samples), database=None, deadline=None, derandomize=False,
                       suppress_health_check=list(HealthCheck), verbosity=Verbosity.quiet,
@@ -266,7 +270,7 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
     try:
         runner()
     except _Found as found:
-        return SearchResult(counted["valid"], found.point, found.info)
+        return SearchResult(counted["valid"], found.point, found.info, examples=examples)
     except HypothesisException as exc:  # Unsatisfiable: nothing valid at all
-        return SearchResult(counted["valid"], error=type(exc).__name__)
-    return SearchResult(counted["valid"])
+        return SearchResult(counted["valid"], error=type(exc).__name__, examples=examples)
+    return SearchResult(counted["valid"], examples=examples)

@@ -121,6 +121,7 @@ _EXAMPLE = {"type": ["object", "null"], "properties": {
 _PART = {"type": "object", "properties": {
     "label": _TEXT, "verdict": _TEXT, "detail": _TEXT, "counterexample": _EXAMPLE,
     "valid_samples": {"type": ["integer", "null"], "minimum": 0, "maximum": 10 ** 15},
+    "examples": {"type": ["array", "null"], "items": {"type": "object", "additionalProperties": _SCALAR}},
     "symbolic": {"type": ["array", "null"], "items": {"type": "object", "properties": {
         "backend": _TEXT, "strategy": _OPTIONAL_TEXT, "result": _OPTIONAL_TEXT, "seconds": _SECONDS}}}}}
 _MATH = {"type": "object", "properties": {
