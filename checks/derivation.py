@@ -1,5 +1,5 @@
 from harness.language.errors import SpecError
-from harness.language.fields import ExprList
+from harness.language.fields import ExprList, written
 from harness.language.kinds import Comparison, kind, pairs_of
 
 
@@ -21,5 +21,5 @@ def check(claim, engine):
 
 
 def _short(text, limit=60):
-    text = str(text)
+    text = written(text)
     return text if len(text) <= limit else text[:limit - 3] + "..."

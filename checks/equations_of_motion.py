@@ -3,7 +3,7 @@
 import sympy as sp
 
 from harness.language.errors import SpecError
-from harness.language.fields import Equations, Expr, ExprList, ExprMap, Names
+from harness.language.fields import Equations, Expr, ExprList, ExprMap, Names, written
 from harness.language.kinds import Comparison, kind
 from harness.language.verdicts import Outcome
 from harness.language.vocabulary import euler_lagrange
@@ -106,8 +106,8 @@ def check(claim, engine):
 def _text(claim, name):
     equations = claim.raw["equations"]
     if isinstance(equations, dict):
-        return str(equations[name])
-    return str(equations[list(claim.problem.table.coordinates).index(name)])
+        return written(equations[name])
+    return written(equations[list(claim.problem.table.coordinates).index(name)])
 
 
 def _factor(engine, C, E):

@@ -4,12 +4,11 @@
 import sympy as sp
 
 from harness.language.errors import SpecError
-from harness.language.fields import Field, Flag
+from harness.language.fields import EXPR, Field, Flag
 from harness.language.kinds import Comparison, kind
 from harness.language.verdicts import Outcome, Part, Verdict
 
-_FORM = {"type": "object", "minProperties": 1, "propertyNames": {"type": "string"},
-         "additionalProperties": {"type": ["string", "number"]}}
+_FORM = {"type": "object", "minProperties": 1, "propertyNames": {"type": "string"}, "additionalProperties": EXPR}
 
 
 class Pfaffians(Field):

@@ -275,3 +275,13 @@ def test_the_grammar_has_no_conflict():
         lark.logger.setLevel(level)
     conflicts = [r.getMessage() for r in records if "conflict" in r.getMessage()]
     assert len(conflicts) == 1 and "PLUS" in conflicts[0], conflicts
+
+
+def test_a_latex_step_or_equation_is_labelled_as_written():
+    """The label of a derivation's step and of an equation of motion is the LaTeX the spec wrote, not the
+    mapping {'tex': ...} it is stored in."""
+    from checks import derivation
+    from harness.language.fields import written
+    assert written({"tex": r"\frac{1}{2} m \dot{x}^2"}) == r"\frac{1}{2} m \dot{x}^2"
+    assert written("m*x_dot**2/2") == "m*x_dot**2/2" and written(3) == "3"
+    assert derivation._short({"tex": r"\frac{1}{2} m v^2"}) == r"\frac{1}{2} m v^2"

@@ -24,6 +24,13 @@ _EXPR_TREE = {"anyOf": [EXPR, {"type": "array", "minItems": 1,
 _NAME = NAME_SCHEMA
 
 
+def written(value) -> str:
+    """An expression as the spec writes it, for labels and messages: its text, or the LaTeX of {tex: ...}."""
+    if isinstance(value, dict) and isinstance(value.get("tex"), str):
+        return value["tex"]
+    return str(value)
+
+
 @dataclass(frozen=True)
 class Field:
     description: str = ""

@@ -166,3 +166,15 @@ claims:
     F: {tex: 'x Q_1 + \theta Q_2'}
     transform: {Q1: {tex: 'p_x'}, Q2: {tex: 'p_\theta'}, P1: {tex: '-x'}, P2: {tex: '-\theta'}}
     test: {verdict: proved}
+  - id: pfaffian-latex
+    kind: holonomic
+    text: "x dx + a da = 0 is integrable, its coefficients in LaTeX"
+    pfaffian: {x: {tex: 'x'}, a: {tex: 'a'}}
+    test: {verdict: proved}
+  - id: pfaffian-latex-contact
+    kind: holonomic
+    text: "d theta - x da = 0 is not integrable, its coefficients in LaTeX"
+    pfaffian: {theta: {tex: '1'}, a: {tex: '-x'}, x: 0}
+    expect: false
+    erratum: (test) the contact form is the standard nonintegrable one
+    test: {verdict: refuted}
