@@ -285,3 +285,13 @@ def test_a_latex_step_or_equation_is_labelled_as_written():
     assert written({"tex": r"\frac{1}{2} m \dot{x}^2"}) == r"\frac{1}{2} m \dot{x}^2"
     assert written("m*x_dot**2/2") == "m*x_dot**2/2" and written(3) == "3"
     assert derivation._short({"tex": r"\frac{1}{2} m v^2"}) == r"\frac{1}{2} m v^2"
+
+
+def test_levi_civita_and_kronecker_delta_of_tensor_indices(parser):
+    """\\varepsilon_{ijk} and \\delta_{ij} are eps and delta when their subscript letters are the claim's indices;
+    otherwise a subscripted Greek letter is a name like any other."""
+    import sympy as sp
+    indexed = parser.with_local({n: sp.Symbol(n, integer=True) for n in "ijk"})
+    assert tex(indexed, r"\varepsilon_{ijk} \delta_{ij}") == indexed.expression("eps(i, j, k)*delta(i, j)")
+    with pytest.raises(SpecError, match="delta_ij"):
+        tex(parser, r"\delta_{ij}")  # no indices: an undeclared name

@@ -30,6 +30,7 @@ GREEK = {"varepsilon": "epsilon", "vartheta": "theta", "varrho": "rho", "varphi"
 CONSTANT_LETTERS = {"e": lambda: _call("exp", ast.Constant(value=1)),
                     "i": lambda: _call("sqrt", ast.Constant(value=-1))}
 ACCENTS = {"dot": "_dot", "ddot": "_ddot", "dddot": "_dddot"}
+TENSORS = {"epsilon": "eps", "delta": "delta"}  # the Levi-Civita symbol and Kronecker's delta, of tensor indices
 HEADS = ("FUNC", "SUM", "INT", "LIM")
 BINARY = {"add": ast.Add, "sub": ast.Sub, "mul": ast.Mult, "div": ast.Div}
 
@@ -258,7 +259,10 @@ class _Translator:
         """One element: its core, raised to its superscript; a subscript belongs to a name."""
         core, scripts = element.children[0], self.scripts(element)
         name = self.plain_name(element, powered=True)
-        if name in CONSTANT_LETTERS and not self.is_declared(name):
+        tensor = self.tensor(element, name)
+        if tensor is not None:
+            value = tensor
+        elif name in CONSTANT_LETTERS and not self.is_declared(name):
             value = CONSTANT_LETTERS[name]()
         elif name is not None:
             value = _name(name)
@@ -269,6 +273,17 @@ class _Translator:
         if "sup" in scripts:
             value = _binop(value, ast.Pow(), self.script(scripts["sup"]))
         return value
+
+    def tensor(self, element, name):
+        """eps(i, j, k) for \\varepsilon_{ijk}, delta(i, j) for \\delta_{ij}: the Greek letter with a subscript of
+        two or more declared one-letter names (a claim's tensor indices), unless the whole name is declared."""
+        core, scripts = element.children[0], self.scripts(element)
+        if not _is_token(core, "GREEK") or GREEK.get(core[1:], core[1:]) not in TENSORS or "sub" not in scripts:
+            return None
+        indices = self.subscript(scripts["sub"]).removeprefix("_")
+        if len(indices) < 2 or not all(self.is_declared(i) for i in indices) or self.is_declared(name):
+            return None
+        return _call(TENSORS[GREEK.get(core[1:], core[1:])], *map(_name, indices))
 
     def core(self, core):
         if isinstance(core, lark.Token):

@@ -178,3 +178,22 @@ claims:
     expect: false
     erratum: (test) the contact form is the standard nonintegrable one
     test: {verdict: refuted}
+  - id: eps-delta-latex
+    kind: tensor-identity
+    text: "eps_ijn eps_irs = delta_jr delta_ns - delta_js delta_nr, in LaTeX"
+    indices: [i, j, n, r, s]
+    lhs: {tex: '\varepsilon_{ijn} \varepsilon_{irs}'}
+    rhs: {tex: '\delta_{jr} \delta_{ns} - \delta_{js} \delta_{nr}'}
+    test: {verdict: proved}
+  - id: eps-delta-latex-wrong-sign
+    kind: tensor-identity
+    text: "eps_ijn eps_irs = delta_js delta_nr - delta_jr delta_ns (false), in LaTeX"
+    indices: [i, j, n, r, s]
+    lhs: {tex: '\epsilon_{ijn} \epsilon_{irs}'}
+    rhs: {tex: '\delta_{js} \delta_{nr} - \delta_{jr} \delta_{ns}'}
+    test: {verdict: refuted}
+  - id: jacobi-latex
+    kind: jacobi-identity
+    text: "the canonical bracket satisfies the Jacobi identity for three functions written in LaTeX"
+    functions: [{tex: 'x^2 + \theta'}, {tex: 'p_x \sin\theta'}, {tex: 'e^{x} p_\theta'}]
+    test: {verdict: proved}
