@@ -68,7 +68,7 @@ def test_changing_a_setting_misses_the_cache(change):
     assert _key(settings=Settings(**{**SETTINGS.__dict__, **change})) != _key()
 
 
-@pytest.mark.parametrize("package", ["sympy", "mpmath", "hypothesis", "python", "maxima"])
+@pytest.mark.parametrize("package", ["sympy", "mpmath", "hypothesis", "lark", "python", "maxima"])
 def test_changing_a_version_misses_the_cache(package, monkeypatch):
     chosen = ("sympy", "maxima")
     settings = Settings(**{**SETTINGS.__dict__, "backends": chosen})

@@ -82,9 +82,10 @@ def notice(chosen: tuple[str, ...]) -> str | None:
 def versions(chosen: tuple[str, ...] | None = ()) -> dict:
     """The versions a run's verdicts depend on: the reports show them, the verdict cache keys by them."""
     import hypothesis
+    import lark
     import mpmath
     found = {"claimcheck": __version__, "sympy": sympy_ladder.sp.__version__, "mpmath": mpmath.__version__,
-             "hypothesis": hypothesis.__version__, "python": platform.python_version()}
+             "hypothesis": hypothesis.__version__, "lark": lark.__version__, "python": platform.python_version()}
     for name in chosen or ():
         if name != "sympy":
             found[name] = BACKENDS[name].version()
