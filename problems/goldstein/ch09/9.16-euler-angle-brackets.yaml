@@ -17,9 +17,9 @@ claims:
     kind: identity
     text: "From Goldstein's section on Euler angles, phi' = (I1 b - I1 a cos theta)/(I1 sin^2 theta) = (p_phi - p_psi cos theta)/(I1 sin^2 theta)"
     note: "Goldstein's constants of the heavy symmetric top: p_psi = I1 a, p_phi = I1 b."
-    given: {a: "p_psi/I1", b: "p_phi/I1"}
-    lhs: "(I1*b - I1*a*cos(theta))/(I1*sin(theta)**2)"
-    rhs: "(p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)"
+    given: {a: {tex: '\frac{p_\psi}{I_1}'}, b: {tex: '\frac{p_\phi}{I_1}'}}
+    lhs: {tex: '\frac{I_1 b - I_1 a\cos\theta}{I_1\sin^2\theta}'}
+    rhs: {tex: '\frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}'}
   - id: rates-from-lagrangian
     kind: identity
     text: "phi' = (p_phi - p_psi cos theta)/(I1 sin^2 theta) and psi' = p_psi/I3 - (p_phi - p_psi cos theta)/(I1 sin^2 theta) cos theta"
@@ -28,55 +28,57 @@ claims:
       w1 = phi' sin theta sin psi + theta' cos psi, w2 = phi' sin theta cos psi - theta' sin psi, w3 = phi' cos theta + psi';
       with p = dT/dq' (a potential V(theta) does not change the momenta) the two formulas give back phi' and psi'.
     given:
-      w1: "phi_dot*sin(theta)*sin(psi) + theta_dot*cos(psi)"
-      w2: "phi_dot*sin(theta)*cos(psi) - theta_dot*sin(psi)"
-      w3: "phi_dot*cos(theta) + psi_dot"
-      L: "I1*(w1**2 + w2**2)/2 + I3*w3**2/2"
-      p_theta: "diff(L, theta_dot)"
-      p_phi: "diff(L, phi_dot)"
-      p_psi: "diff(L, psi_dot)"
+      w1: {tex: '\dot\phi\sin\theta\sin\psi + \dot\theta\cos\psi'}
+      w2: {tex: '\dot\phi\sin\theta\cos\psi - \dot\theta\sin\psi'}
+      w3: {tex: '\dot\phi\cos\theta + \dot\psi'}
+      L: {tex: '\frac{1}{2} I_1 (w_1^2 + w_2^2) + \frac{1}{2} I_3 w_3^2'}
+      p_theta: {tex: '\frac{\partial L}{\partial\dot\theta}'}
+      p_phi: {tex: '\frac{\partial L}{\partial\dot\phi}'}
+      p_psi: {tex: '\frac{\partial L}{\partial\dot\psi}'}
     lhs:
-      - "(p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)"
-      - "p_psi/I3 - (p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)*cos(theta)"
-    rhs: [phi_dot, psi_dot]
+      - {tex: '\frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}'}
+      - {tex: '\frac{p_\psi}{I_3} - \frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}\cos\theta'}
+    rhs: [{tex: '\dot\phi'}, {tex: '\dot\psi'}]
+  # phidot and psidot (given below) are written \mathrm{phidot}, \mathrm{psidot}: \dot\phi, \dot\psi would be the
+  # velocities phi_dot, psi_dot of the coordinates, not these functions of the momenta.
   - id: phi-dot-bracket-reduced
     kind: identity
     text: "f = f(theta, phi, psi) and not of momenta, so [phi', f] = -(d phi'/dp_i)(df/dq_i); phi' doesn't depend on p_theta"
-    given: {phidot: "(p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)"}
-    lhs: ["PB(phidot, f)", "diff(phidot, p_theta)"]
-    rhs: ["-(diff(phidot, p_theta)*diff(f, theta) + diff(phidot, p_phi)*diff(f, phi) + diff(phidot, p_psi)*diff(f, psi))", 0]
+    given: {phidot: {tex: '\frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}'}}
+    lhs: [{tex: '\{\mathrm{phidot}, f\}'}, {tex: '\frac{\partial\,\mathrm{phidot}}{\partial p_\theta}'}]
+    rhs: [{tex: '-\left(\frac{\partial \,\mathrm{phidot}}{\partial p_\theta}\frac{\partial f}{\partial \theta} + \frac{\partial \,\mathrm{phidot}}{\partial p_\phi}\frac{\partial f}{\partial \phi} + \frac{\partial \,\mathrm{phidot}}{\partial p_\psi}\frac{\partial f}{\partial \psi}\right)'}, 0]
   - id: phi-dot-bracket
     kind: poisson-bracket
     text: "[phi', f] = (-1/(I1 sin^2 theta) df/dphi) + (cos theta/(I1 sin^2 theta) df/dpsi)"
     note: "phi' = (p_phi - p_psi cos theta)/(I1 sin^2 theta), as quoted from Goldstein's section on Euler angles."
-    given: {phidot: "(p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)"}
-    f: phidot
-    g: f
-    equals: "-1/(I1*sin(theta)**2)*diff(f, phi) + cos(theta)/(I1*sin(theta)**2)*diff(f, psi)"
+    given: {phidot: {tex: '\frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}'}}
+    f: {tex: '\mathrm{phidot}'}
+    g: {tex: 'f'}
+    equals: {tex: '-\frac{1}{I_1\sin^2\theta}\frac{\partial f}{\partial \phi} + \frac{\cos\theta}{I_1\sin^2\theta}\frac{\partial f}{\partial \psi}'}
   - id: phi-dot-bracket-final
     kind: poisson-bracket
     text: "[phi', f] = 1/(I1 sin^2 theta) (-df/dpsi + df/dpsi cos theta)"
     note: "Printed this way twice (the line after the derivation and 'Both together, in final form')."
-    given: {phidot: "(p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)"}
-    f: phidot
-    g: f
-    equals: "1/(I1*sin(theta)**2)*(-diff(f, psi) + diff(f, psi)*cos(theta))"
+    given: {phidot: {tex: '\frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}'}}
+    f: {tex: '\mathrm{phidot}'}
+    g: {tex: 'f'}
+    equals: {tex: '\frac{1}{I_1\sin^2\theta}\left(-\frac{\partial f}{\partial \psi} + \frac{\partial f}{\partial \psi}\cos\theta\right)'}
     expect: false
     erratum: "The first term is -df/dphi, not -df/dpsi, as the line before it has: [phi', f] = (-df/dphi + cos(theta) df/dpsi)/(I1 sin^2 theta)."
   - id: phi-dot-bracket-final-corrected
     kind: poisson-bracket
     text: "(corrected) [phi', f] = 1/(I1 sin^2 theta) (-df/dphi + df/dpsi cos theta)"
     corrects: phi-dot-bracket-final
-    given: {phidot: "(p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)"}
-    f: phidot
-    g: f
-    equals: "1/(I1*sin(theta)**2)*(-diff(f, phi) + diff(f, psi)*cos(theta))"
+    given: {phidot: {tex: '\frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}'}}
+    f: {tex: '\mathrm{phidot}'}
+    g: {tex: 'f'}
+    equals: {tex: '\frac{1}{I_1\sin^2\theta}\left(-\frac{\partial f}{\partial \phi} + \frac{\partial f}{\partial \psi}\cos\theta\right)'}
   - id: psi-dot-bracket-reduced
     kind: identity
     text: "For the next relation, [psi', f] = -(d psi'/dp_i)(df/dq_i)"
-    given: {psidot: "p_psi/I3 - (p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)*cos(theta)"}
-    lhs: "PB(psidot, f)"
-    rhs: "-(diff(psidot, p_theta)*diff(f, theta) + diff(psidot, p_phi)*diff(f, phi) + diff(psidot, p_psi)*diff(f, psi))"
+    given: {psidot: {tex: '\frac{p_\psi}{I_3} - \frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}\cos\theta'}}
+    lhs: {tex: '\{\mathrm{psidot}, f\}'}
+    rhs: {tex: '-\left(\frac{\partial \,\mathrm{psidot}}{\partial p_\theta}\frac{\partial f}{\partial \theta} + \frac{\partial \,\mathrm{psidot}}{\partial p_\phi}\frac{\partial f}{\partial \phi} + \frac{\partial \,\mathrm{psidot}}{\partial p_\psi}\frac{\partial f}{\partial \psi}\right)'}
   - id: psi-dot
     kind: derivation
     text: >-
@@ -84,28 +86,28 @@ claims:
       = -(I1 sin^2 theta/(I3 I1 sin^2 theta) + I3 cos^2 theta/(I3 I1 sin^2 theta)) df/dpsi + I3 cos theta/(I3 I1 sin^2 theta) df/dphi
       = 1/(I3 I1 sin^2 theta) (I3 cos theta df/dphi - (I3 cos^2 theta + I1 sin^2 theta) df/dpsi)
     note: "psi' = p_psi/I3 - (p_phi - p_psi cos theta) cos theta/(I1 sin^2 theta), as printed."
-    given: {psidot: "p_psi/I3 - (p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)*cos(theta)"}
+    given: {psidot: {tex: '\frac{p_\psi}{I_3} - \frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}\cos\theta'}}
     steps:
-      - "PB(psidot, f)"
-      - "-(1/I3 + cos(theta)**2/(I1*sin(theta)**2))*diff(f, psi) - (-cos(theta)/(I1*sin(theta)**2)*diff(f, psi))"
-      - "-(I1*sin(theta)**2/(I3*I1*sin(theta)**2) + I3*cos(theta)**2/(I3*I1*sin(theta)**2))*diff(f, psi) + I3*cos(theta)/(I3*I1*sin(theta)**2)*diff(f, phi)"
-      - "1/(I3*I1*sin(theta)**2)*(I3*cos(theta)*diff(f, phi) - (I3*cos(theta)**2 + I1*sin(theta)**2)*diff(f, psi))"
+      - {tex: '\{\mathrm{psidot}, f\}'}
+      - {tex: '-\left(\frac{1}{I_3} + \frac{\cos^2\theta}{I_1\sin^2\theta}\right)\frac{\partial f}{\partial \psi} - \left(-\frac{\cos\theta}{I_1\sin^2\theta}\frac{\partial f}{\partial \psi}\right)'}
+      - {tex: '-\left(\frac{I_1\sin^2\theta}{I_3 I_1\sin^2\theta} + \frac{I_3\cos^2\theta}{I_3 I_1\sin^2\theta}\right)\frac{\partial f}{\partial \psi} + \frac{I_3\cos\theta}{I_3 I_1\sin^2\theta}\frac{\partial f}{\partial \phi}'}
+      - {tex: '\frac{1}{I_3 I_1\sin^2\theta}\left(I_3\cos(\theta)\frac{\partial f}{\partial \phi} - (I_3\cos^2\theta + I_1\sin^2\theta)\frac{\partial f}{\partial \psi}\right)'}
     expect: false
     erratum: "In the first line the second term has df/dpsi where df/dphi belongs: [psi', f] = -(1/I3 + cos^2/(I1 sin^2)) df/dpsi + cos/(I1 sin^2) df/dphi. The next lines are right."
   - id: psi-dot-corrected
     kind: derivation
     text: "(corrected) the same chain with df/dphi in the second term of the first line"
     corrects: psi-dot
-    given: {psidot: "p_psi/I3 - (p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)*cos(theta)"}
+    given: {psidot: {tex: '\frac{p_\psi}{I_3} - \frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}\cos\theta'}}
     steps:
-      - "PB(psidot, f)"
-      - "-(1/I3 + cos(theta)**2/(I1*sin(theta)**2))*diff(f, psi) - (-cos(theta)/(I1*sin(theta)**2)*diff(f, phi))"
-      - "-(I1*sin(theta)**2/(I3*I1*sin(theta)**2) + I3*cos(theta)**2/(I3*I1*sin(theta)**2))*diff(f, psi) + I3*cos(theta)/(I3*I1*sin(theta)**2)*diff(f, phi)"
-      - "1/(I3*I1*sin(theta)**2)*(I3*cos(theta)*diff(f, phi) - (I3*cos(theta)**2 + I1*sin(theta)**2)*diff(f, psi))"
+      - {tex: '\{\mathrm{psidot}, f\}'}
+      - {tex: '-\left(\frac{1}{I_3} + \frac{\cos^2\theta}{I_1\sin^2\theta}\right)\frac{\partial f}{\partial \psi} - \left(-\frac{\cos\theta}{I_1\sin^2\theta}\frac{\partial f}{\partial \phi}\right)'}
+      - {tex: '-\left(\frac{I_1\sin^2\theta}{I_3 I_1\sin^2\theta} + \frac{I_3\cos^2\theta}{I_3 I_1\sin^2\theta}\right)\frac{\partial f}{\partial \psi} + \frac{I_3\cos\theta}{I_3 I_1\sin^2\theta}\frac{\partial f}{\partial \phi}'}
+      - {tex: '\frac{1}{I_3 I_1\sin^2\theta}\left(I_3\cos(\theta)\frac{\partial f}{\partial \phi} - (I_3\cos^2\theta + I_1\sin^2\theta)\frac{\partial f}{\partial \psi}\right)'}
   - id: psi-dot-bracket-final
     kind: poisson-bracket
     text: "[psi', f] = 1/(I3 I1 sin^2 theta) (I3 cos theta df/dphi - (I3 cos^2 theta + I1 sin^2 theta) df/dpsi)"
-    given: {psidot: "p_psi/I3 - (p_phi - p_psi*cos(theta))/(I1*sin(theta)**2)*cos(theta)"}
-    f: psidot
-    g: f
-    equals: "1/(I3*I1*sin(theta)**2)*(I3*cos(theta)*diff(f, phi) - (I3*cos(theta)**2 + I1*sin(theta)**2)*diff(f, psi))"
+    given: {psidot: {tex: '\frac{p_\psi}{I_3} - \frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}\cos\theta'}}
+    f: {tex: '\mathrm{psidot}'}
+    g: {tex: 'f'}
+    equals: {tex: '\frac{1}{I_3 I_1\sin^2\theta}\left(I_3\cos(\theta)\frac{\partial f}{\partial \phi} - (I_3\cos^2\theta + I_1\sin^2\theta)\frac{\partial f}{\partial \psi}\right)'}
