@@ -16,7 +16,7 @@ claims:
     kind: symplectic
     text: "Show directly from these transformation equations that Q, P are canonical variables if q and p are: M~ J M = J"
     note: "q is sampled in (0, 0.9], where 1 + q^(1/2) cos p > 0 and the log is real, as the transformation presumes."
-    transform: {Q: "log(1 + sqrt(q)*cos(p))", P: "2*(1 + sqrt(q)*cos(p))*sqrt(q)*sin(p)"}
+    transform: {Q: {tex: '\ln(1 + \sqrt{q}\cos p)'}, P: {tex: '2(1 + \sqrt{q}\cos p)\sqrt{q}\sin p'}}
   - id: jacobian
     kind: identity
     text: >-
@@ -24,17 +24,17 @@ claims:
       dP/dq = q^(-1/2) sin p + 2 cos p sin p, dP/dp = 2 q^(1/2) cos p + 2q cos^2 p - 2q sin^2 p
     note: "OCR 'q−1/2', 'q1/2' read as q^(-1/2), q^(1/2)."
     given: &QP
-      Qt: "log(1 + sqrt(q)*cos(p))"
-      Pt: "2*(1 + sqrt(q)*cos(p))*sqrt(q)*sin(p)"
-    lhs: [["diff(Qt, q)", "diff(Qt, p)"], ["diff(Pt, q)", "diff(Pt, p)"]]
+      Qt: {tex: '\ln(1 + \sqrt{q}\cos p)'}
+      Pt: {tex: '2(1 + \sqrt{q}\cos p)\sqrt{q}\sin p'}
+    lhs: [[{tex: '\frac{\partial\,\mathrm{Qt}}{\partial q}'}, {tex: '\frac{\partial\,\mathrm{Qt}}{\partial p}'}], [{tex: '\frac{\partial\,\mathrm{Pt}}{\partial q}'}, {tex: '\frac{\partial\,\mathrm{Pt}}{\partial p}'}]]
     rhs:
-      - ["q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p)))", "-q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p))"]
-      - ["q**(-1/2)*sin(p) + 2*cos(p)*sin(p)", "2*q**(1/2)*cos(p) + 2*q*cos(p)**2 - 2*q*sin(p)**2"]
+      - [{tex: '\frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)}'}, {tex: '-\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p}'}]
+      - [{tex: 'q^{-1/2}\sin p + 2\cos p\sin p'}, {tex: '2q^{1/2}\cos p + 2q\cos^2 p - 2q\sin^2 p'}]
   - id: trig-identities
     kind: identity
     text: "cos^2 A - sin^2 A = cos 2A, 2 sin A cos A = sin 2A, cos(A - B) = cos A cos B + sin A sin B"
-    lhs: ["cos(A)**2 - sin(A)**2", "2*sin(A)*cos(A)", "cos(A - B)"]
-    rhs: ["cos(2*A)", "sin(2*A)", "cos(A)*cos(B) + sin(A)*sin(B)"]
+    lhs: [{tex: '\cos^2 A - \sin^2 A'}, {tex: '2\sin A\cos A'}, {tex: '\cos(A - B)'}]
+    rhs: [{tex: '\cos 2A'}, {tex: '\sin 2A'}, {tex: '\cos A\cos B + \sin A\sin B'}]
   - id: jm
     kind: identity
     text: >-
@@ -42,20 +42,20 @@ claims:
       = ((q^(-1/2) sin p + sin 2p, 2q^(1/2) cos p + 2q cos 2p), (-q^(-1/2) cos p/(2(1 + q^(1/2) cos p)), q^(1/2) sin p/(1 + q^(1/2) cos p)))
     note: "The first line is checked too: its M (with sin 2p, cos 2p) must be the Jacobian of the transformation."
     given:
-      Qt: "log(1 + sqrt(q)*cos(p))"
-      Pt: "2*(1 + sqrt(q)*cos(p))*sqrt(q)*sin(p)"
-      M: "Matrix([[q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p))), -q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p))], [q**(-1/2)*sin(p) + sin(2*p), 2*q**(1/2)*cos(p) + 2*q*cos(2*p)]])"
-    lhs: "Matrix([[0, 1], [-1, 0]])*Matrix([[diff(Qt, q), diff(Qt, p)], [diff(Pt, q), diff(Pt, p)]])"
-    rhs: "Matrix([[0, 1], [-1, 0]])*M"
+      Qt: {tex: '\ln(1 + \sqrt{q}\cos p)'}
+      Pt: {tex: '2(1 + \sqrt{q}\cos p)\sqrt{q}\sin p'}
+      M: {tex: '\begin{pmatrix} \frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)} & -\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p} \\ q^{-1/2}\sin p + \sin 2p & 2q^{1/2}\cos p + 2q\cos 2p \end{pmatrix}'}
+    lhs: {tex: '\begin{pmatrix} 0 & 1 \\ -1 & 0 \end{pmatrix} \begin{pmatrix} \frac{\partial\,\mathrm{Qt}}{\partial q} & \frac{\partial\,\mathrm{Qt}}{\partial p} \\ \frac{\partial\,\mathrm{Pt}}{\partial q} & \frac{\partial\,\mathrm{Pt}}{\partial p} \end{pmatrix}'}
+    rhs: {tex: '\begin{pmatrix} 0 & 1 \\ -1 & 0 \end{pmatrix} M'}
   - id: jm-printed
     kind: identity
     text: "JM = ((q^(-1/2) sin p + sin 2p, 2q^(1/2) cos p + 2q cos 2p), (-q^(-1/2) cos p/(2(1 + q^(1/2) cos p)), q^(1/2) sin p/(1 + q^(1/2) cos p)))"
     given:
-      M: "Matrix([[q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p))), -q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p))], [q**(-1/2)*sin(p) + sin(2*p), 2*q**(1/2)*cos(p) + 2*q*cos(2*p)]])"
-    lhs: "Matrix([[0, 1], [-1, 0]])*M"
+      M: {tex: '\begin{pmatrix} \frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)} & -\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p} \\ q^{-1/2}\sin p + \sin 2p & 2q^{1/2}\cos p + 2q\cos 2p \end{pmatrix}'}
+    lhs: {tex: '\begin{pmatrix} 0 & 1 \\ -1 & 0 \end{pmatrix} M'}
     rhs:
-      - ["q**(-1/2)*sin(p) + sin(2*p)", "2*q**(1/2)*cos(p) + 2*q*cos(2*p)"]
-      - ["-q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p)))", "q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p))"]
+      - [{tex: 'q^{-1/2}\sin p + \sin 2p'}, {tex: '2q^{1/2}\cos p + 2q\cos 2p'}]
+      - [{tex: '-\frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)}'}, {tex: '\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p}'}]
   - id: mjm-product
     kind: identity
     text: >-
@@ -65,17 +65,19 @@ claims:
       The first factor is M~ (the OCR lost the tilde). Checked as: M~ J M equals the printed product, and the printed product
       is ((0, messy), (ugly, 0)) with messy and ugly the off-diagonal products written out (ugly as the text writes it next).
     given:
-      M: "Matrix([[q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p))), -q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p))], [q**(-1/2)*sin(p) + sin(2*p), 2*q**(1/2)*cos(p) + 2*q*cos(2*p)]])"
-      Mt: "Matrix([[q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p))), q**(-1/2)*sin(p) + sin(2*p)], [-q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p)), 2*q**(1/2)*cos(p) + 2*q*cos(2*p)]])"
-      JMp: "Matrix([[q**(-1/2)*sin(p) + sin(2*p), 2*q**(1/2)*cos(p) + 2*q*cos(2*p)], [-q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p))), q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p))]])"
-      ugly: >-
-        -q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p))*(q**(-1/2)*sin(p) + sin(2*p))
-        - q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p)))*(2*q**(1/2)*cos(p) + 2*q*cos(2*p))
-      messy: >-
-        q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p)))*(2*q**(1/2)*cos(p) + 2*q*cos(2*p))
-        + (q**(-1/2)*sin(p) + sin(2*p))*(q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p)))
-    lhs: ["transpose(M)*Matrix([[0, 1], [-1, 0]])*M", "Mt*JMp"]
-    rhs: ["Mt*JMp", "Matrix([[0, messy], [ugly, 0]])"]
+      M: {tex: '\begin{pmatrix} \frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)} & -\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p} \\ q^{-1/2}\sin p + \sin 2p & 2q^{1/2}\cos p + 2q\cos 2p \end{pmatrix}'}
+      Mt: {tex: '\begin{pmatrix} \frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)} & q^{-1/2}\sin p + \sin 2p \\ -\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p} & 2q^{1/2}\cos p + 2q\cos 2p \end{pmatrix}'}
+      JMp: {tex: '\begin{pmatrix} q^{-1/2}\sin p + \sin 2p & 2q^{1/2}\cos p + 2q\cos 2p \\ -\frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)} & \frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p} \end{pmatrix}'}
+      ugly:
+        tex: >-
+          -\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p}\left(q^{-1/2}\sin p + \sin 2p\right)
+          - \frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)}\left(2q^{1/2}\cos p + 2q\cos 2p\right)
+      messy:
+        tex: >-
+          \frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)}\left(2q^{1/2}\cos p + 2q\cos 2p\right)
+          + \left(q^{-1/2}\sin p + \sin 2p\right)\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p}
+    lhs: [{tex: '\operatorname{transpose}(M) \begin{pmatrix} 0 & 1 \\ -1 & 0 \end{pmatrix} M'}, {tex: '\mathrm{Mt}\,\mathrm{JMp}'}]
+    rhs: [{tex: '\mathrm{Mt}\,\mathrm{JMp}'}, {tex: '\begin{pmatrix} 0 & \mathrm{messy} \\ \mathrm{ugly} & 0 \end{pmatrix}'}]
   - id: ugly
     kind: derivation
     text: >-
@@ -83,40 +85,41 @@ claims:
       = (-sin^2 p - q^(1/2) sin p sin 2p - cos^2 p - q^(1/2) cos p cos 2p)/(1 + q^(1/2) cos p)
       = -(1 + q^(1/2)(cos 2p cos p + sin 2p sin p))/(1 + q^(1/2) cos p) = -(1 + q^(1/2) cos p)/(1 + q^(1/2) cos p) = -1
     steps:
-      - "-q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p))*(q**(-1/2)*sin(p) + sin(2*p)) - q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p)))*(2*q**(1/2)*cos(p) + 2*q*cos(2*p))"
-      - "(-sin(p)**2 - q**(1/2)*sin(p)*sin(2*p) - cos(p)**2 - q**(1/2)*cos(p)*cos(2*p))/(1 + q**(1/2)*cos(p))"
-      - "-(1 + q**(1/2)*(cos(2*p)*cos(p) + sin(2*p)*sin(p)))/(1 + q**(1/2)*cos(p))"
-      - "-(1 + q**(1/2)*cos(p))/(1 + q**(1/2)*cos(p))"
+      - {tex: '-\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p}\left(q^{-1/2}\sin p + \sin 2p\right) - \frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)}\left(2q^{1/2}\cos p + 2q\cos 2p\right)'}
+      - {tex: '\frac{-\sin^2 p - q^{1/2}\sin p\sin 2p - \cos^2 p - q^{1/2}\cos p\cos 2p}{1 + q^{1/2}\cos p}'}
+      - {tex: '\frac{-(1 + q^{1/2}(\cos 2p\cos p + \sin 2p\sin p))}{1 + q^{1/2}\cos p}'}
+      - {tex: '\frac{-(1 + q^{1/2}\cos p)}{1 + q^{1/2}\cos p}'}
       - -1
   - id: messy
     kind: identity
     text: "The same works for messy except it becomes positive 1"
     note: "messy is the (1,2) entry of M~ J M: row 1 of M~ times column 2 of JM."
-    lhs: >-
-      q**(-1/2)*cos(p)/(2*(1 + q**(1/2)*cos(p)))*(2*q**(1/2)*cos(p) + 2*q*cos(2*p))
-      + (q**(-1/2)*sin(p) + sin(2*p))*(q**(1/2)*sin(p)/(1 + q**(1/2)*cos(p)))
+    lhs:
+      tex: >-
+        \frac{q^{-1/2}\cos p}{2(1 + q^{1/2}\cos p)}\left(2q^{1/2}\cos p + 2q\cos 2p\right)
+        + \left(q^{-1/2}\sin p + \sin 2p\right)\frac{q^{1/2}\sin p}{1 + q^{1/2}\cos p}
     rhs: 1
   - id: f3
     kind: generating-function
     text: "Show that the function that generates this transformation is F3 = -(e^Q - 1)^2 tan p"
     type: F3
-    F: "-(exp(Q) - 1)**2*tan(p)"
-    transform: {Q: "log(1 + sqrt(q)*cos(p))", P: "2*(1 + sqrt(q)*cos(p))*sqrt(q)*sin(p)"}
+    F: {tex: '-(e^Q - 1)^2\tan p'}
+    transform: {Q: {tex: '\ln(1 + \sqrt{q}\cos p)'}, P: {tex: '2(1 + \sqrt{q}\cos p)\sqrt{q}\sin p'}}
     where: ["cos(p) != 0"]
   - id: f3-relations
     kind: identity
     text: "q = -dF3/dp = -[-(e^Q - 1)^2 sec^2 p], P = -dF3/dQ = -[-2(e^Q - 1) tan p] e^Q"
-    given: {F3: "-(exp(Q) - 1)**2*tan(p)"}
+    given: {F3: {tex: '-(e^Q - 1)^2\tan p'}}
     where: ["cos(p) != 0"]
-    lhs: ["-diff(F3, p)", "-diff(F3, Q)"]
-    rhs: ["-(-(exp(Q) - 1)**2*sec(p)**2)", "-(-2*(exp(Q) - 1)*tan(p))*exp(Q)"]
+    lhs: [{tex: '-\frac{\partial F_3}{\partial p}'}, {tex: '-\frac{\partial F_3}{\partial Q}'}]
+    rhs: [{tex: '-\left(-(e^Q - 1)^2\sec^2 p\right)'}, {tex: '-\left(-2(e^Q - 1)\tan p\right) e^Q'}]
   - id: solve-for-q
     kind: identity
     text: "Solving for Q: q = (e^Q - 1)^2 sec^2 p, holds on the transformation"
-    given: {Q: "log(1 + sqrt(q)*cos(p))"}
+    given: {Q: {tex: '\ln(1 + \sqrt{q}\cos p)'}}
     where: ["cos(p) != 0"]
-    lhs: "(exp(Q) - 1)**2*sec(p)**2"
-    rhs: q
+    lhs: {tex: '(e^Q - 1)^2\sec^2 p'}
+    rhs: {tex: 'q'}
   - id: solve-root
     kind: identity
     text: "1 + sqrt(q)/sqrt(sec^2 p) = e^Q, Q = ln(1 + q^(1/2) cos p)"
@@ -126,19 +129,19 @@ claims:
       cos(p) > 0 is not on a bare symbol, so it gives SymPy no assumption, and without it sqrt(sec(p)**2) cos(p) = 1 cannot
       be simplified (a harness gap, reported).
     where: ["cos(p) > 0"]
-    given: {Q: "log(1 + sqrt(q)*cos(p))"}
-    lhs: ["1 + sqrt(q)/sqrt(sec(p)**2)", "1 + sqrt(q)/sqrt(sec(p)**2)"]
-    rhs: ["exp(Q)", "1 + q**(1/2)*cos(p)"]
+    given: {Q: {tex: '\ln(1 + \sqrt{q}\cos p)'}}
+    lhs: [{tex: '1 + \frac{\sqrt{q}}{\sqrt{\sec^2 p}}'}, {tex: '1 + \frac{\sqrt{q}}{\sqrt{\sec^2 p}}'}]
+    rhs: [{tex: 'e^Q'}, {tex: '1 + q^{1/2}\cos p'}]
   - id: solve-for-p
     kind: derivation
     text: "P = 2(1 + q^(1/2) cos p - 1) tan p (1 + q^(1/2) cos p) = 2 q^(1/2) sin p (1 + q^(1/2) cos p)"
     note: "Starts from P = 2(e^Q - 1) tan p e^Q (the relation above) with Q = ln(1 + q^(1/2) cos p)."
-    given: {Q: "log(1 + sqrt(q)*cos(p))"}
+    given: {Q: {tex: '\ln(1 + \sqrt{q}\cos p)'}}
     where: ["cos(p) != 0"]
     steps:
-      - "2*(exp(Q) - 1)*tan(p)*exp(Q)"
-      - "2*(1 + q**(1/2)*cos(p) - 1)*tan(p)*(1 + q**(1/2)*cos(p))"
-      - "2*q**(1/2)*sin(p)*(1 + q**(1/2)*cos(p))"
+      - {tex: '2(e^Q - 1)\tan(p)\,e^Q'}
+      - {tex: '2(1 + q^{1/2}\cos p - 1)\tan(p)\,(1 + q^{1/2}\cos p)'}
+      - {tex: '2q^{1/2}\sin(p)\,(1 + q^{1/2}\cos p)'}
 unchecked:
   - text: "Q and P are considered canonical variables if these transformation equations satisfy the symplectic condition."
     reason: "a statement of the criterion; the condition itself is checked (symplectic)"
