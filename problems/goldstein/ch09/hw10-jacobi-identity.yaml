@@ -26,21 +26,21 @@ claims:
     text: "With u_i = du/d eta_i, the Poisson bracket becomes [u, v] = u_i J_ij v_j"
     note: "Written out for two degrees of freedom, eta = (q1, q2, p1, p2), J = ((0, 1), (-1, 0)) in 2x2 blocks; gu is the row of u_i."
     given: &grads
-      J4: "Matrix([[0, 0, 1, 0], [0, 0, 0, 1], [-1, 0, 0, 0], [0, -1, 0, 0]])"
-      gu: "Matrix([[diff(u, q1), diff(u, q2), diff(u, p1), diff(u, p2)]])"
-      gv: "Matrix([[diff(v, q1), diff(v, q2), diff(v, p1), diff(v, p2)]])"
-      gw: "Matrix([[diff(w, q1), diff(w, q2), diff(w, p1), diff(w, p2)]])"
-      Hv: "Matrix([[diff(v, q1, q1), diff(v, q1, q2), diff(v, q1, p1), diff(v, q1, p2)], [diff(v, q2, q1), diff(v, q2, q2), diff(v, q2, p1), diff(v, q2, p2)], [diff(v, p1, q1), diff(v, p1, q2), diff(v, p1, p1), diff(v, p1, p2)], [diff(v, p2, q1), diff(v, p2, q2), diff(v, p2, p1), diff(v, p2, p2)]])"
-      Hw: "Matrix([[diff(w, q1, q1), diff(w, q1, q2), diff(w, q1, p1), diff(w, q1, p2)], [diff(w, q2, q1), diff(w, q2, q2), diff(w, q2, p1), diff(w, q2, p2)], [diff(w, p1, q1), diff(w, p1, q2), diff(w, p1, p1), diff(w, p1, p2)], [diff(w, p2, q1), diff(w, p2, q2), diff(w, p2, p1), diff(w, p2, p2)]])"
-    lhs: [["PB(u, v)"]]
-    rhs: "gu*J4*transpose(gv)"
+      J4: {tex: '\begin{pmatrix} 0 & 0 & 1 & 0 \\ 0 & 0 & 0 & 1 \\ -1 & 0 & 0 & 0 \\ 0 & -1 & 0 & 0 \end{pmatrix}'}
+      gu: {tex: '\begin{pmatrix} \frac{\partial u}{\partial q_1} & \frac{\partial u}{\partial q_2} & \frac{\partial u}{\partial p_1} & \frac{\partial u}{\partial p_2} \end{pmatrix}'}
+      gv: {tex: '\begin{pmatrix} \frac{\partial v}{\partial q_1} & \frac{\partial v}{\partial q_2} & \frac{\partial v}{\partial p_1} & \frac{\partial v}{\partial p_2} \end{pmatrix}'}
+      gw: {tex: '\begin{pmatrix} \frac{\partial w}{\partial q_1} & \frac{\partial w}{\partial q_2} & \frac{\partial w}{\partial p_1} & \frac{\partial w}{\partial p_2} \end{pmatrix}'}
+      Hv: {tex: '\begin{pmatrix} \frac{\partial^2 v}{\partial q_1^2} & \frac{\partial^2 v}{\partial q_1 \partial q_2} & \frac{\partial^2 v}{\partial q_1 \partial p_1} & \frac{\partial^2 v}{\partial q_1 \partial p_2} \\ \frac{\partial^2 v}{\partial q_2 \partial q_1} & \frac{\partial^2 v}{\partial q_2^2} & \frac{\partial^2 v}{\partial q_2 \partial p_1} & \frac{\partial^2 v}{\partial q_2 \partial p_2} \\ \frac{\partial^2 v}{\partial p_1 \partial q_1} & \frac{\partial^2 v}{\partial p_1 \partial q_2} & \frac{\partial^2 v}{\partial p_1^2} & \frac{\partial^2 v}{\partial p_1 \partial p_2} \\ \frac{\partial^2 v}{\partial p_2 \partial q_1} & \frac{\partial^2 v}{\partial p_2 \partial q_2} & \frac{\partial^2 v}{\partial p_2 \partial p_1} & \frac{\partial^2 v}{\partial p_2^2} \end{pmatrix}'}
+      Hw: {tex: '\begin{pmatrix} \frac{\partial^2 w}{\partial q_1^2} & \frac{\partial^2 w}{\partial q_1 \partial q_2} & \frac{\partial^2 w}{\partial q_1 \partial p_1} & \frac{\partial^2 w}{\partial q_1 \partial p_2} \\ \frac{\partial^2 w}{\partial q_2 \partial q_1} & \frac{\partial^2 w}{\partial q_2^2} & \frac{\partial^2 w}{\partial q_2 \partial p_1} & \frac{\partial^2 w}{\partial q_2 \partial p_2} \\ \frac{\partial^2 w}{\partial p_1 \partial q_1} & \frac{\partial^2 w}{\partial p_1 \partial q_2} & \frac{\partial^2 w}{\partial p_1^2} & \frac{\partial^2 w}{\partial p_1 \partial p_2} \\ \frac{\partial^2 w}{\partial p_2 \partial q_1} & \frac{\partial^2 w}{\partial p_2 \partial q_2} & \frac{\partial^2 w}{\partial p_2 \partial p_1} & \frac{\partial^2 w}{\partial p_2^2} \end{pmatrix}'}
+    lhs: [[{tex: '\{u, v\}'}]]
+    rhs: {tex: '\mathrm{gu}\, J_4 \operatorname{transpose}(\mathrm{gv})'}
   - id: double-bracket
     kind: identity
     text: "[u, [v, w]] = u_i J_ij [v, w]_j = u_i J_ij (v_k J_kl w_l)_j = u_i J_ij (v_kj J_kl w_l + v_k J_kl w_lj)"
     note: "v_kj = d^2 v/d eta_k d eta_j (the Hessian Hv); in matrices, u_i J_ij v_kj J_kl w_l = gu J Hv J gw~ and u_i J_ij v_k J_kl w_lj = gu J Hw J~ gv~."
     given: *grads
-    lhs: [["PB(u, PB(v, w))"]]
-    rhs: "gu*J4*(Hv*J4*transpose(gw) + Hw*transpose(J4)*transpose(gv))"
+    lhs: [[{tex: '\{u, \{v, w\}\}'}]]
+    rhs: {tex: '\mathrm{gu}\, J_4 \left(\mathrm{Hv}\, J_4 \operatorname{transpose}(\mathrm{gw}) + \mathrm{Hw} \operatorname{transpose}(J_4) \operatorname{transpose}(\mathrm{gv})\right)'}
   - id: second-partials-of-w
     kind: derivation
     text: >-
@@ -51,10 +51,10 @@ claims:
       J_ji J_kl u_i v_k w_jl = gu J~ Hw J~ gv~; the first is gu J Hw J~ gv~.
     given: *grads
     steps:
-      - "gu*J4*Hw*transpose(J4)*transpose(gv) + gv*J4*Hw*J4*transpose(gu)"
-      - "gu*J4*Hw*transpose(J4)*transpose(gv) + gu*transpose(J4)*Hw*transpose(J4)*transpose(gv)"
-      - "gu*(J4 + transpose(J4))*Hw*transpose(J4)*transpose(gv)"
-      - "Matrix([[0]])"
+      - {tex: '\mathrm{gu}\, J_4 \mathrm{Hw} \operatorname{transpose}(J_4) \operatorname{transpose}(\mathrm{gv}) + \mathrm{gv}\, J_4 \mathrm{Hw}\, J_4 \operatorname{transpose}(\mathrm{gu})'}
+      - {tex: '\mathrm{gu}\, J_4 \mathrm{Hw} \operatorname{transpose}(J_4) \operatorname{transpose}(\mathrm{gv}) + \mathrm{gu} \operatorname{transpose}(J_4) \mathrm{Hw} \operatorname{transpose}(J_4) \operatorname{transpose}(\mathrm{gv})'}
+      - {tex: '\mathrm{gu} \left(J_4 + \operatorname{transpose}(J_4)\right) \mathrm{Hw} \operatorname{transpose}(J_4) \operatorname{transpose}(\mathrm{gv})'}
+      - {tex: '\begin{pmatrix} 0 \end{pmatrix}'}
   - id: jacobi-index-form
     kind: jacobi-identity
     text: "Therefore [u, [v, w]] + [v, [w, u]] + [w, [u, v]] = 0, for the bracket [u, v] = u_i J_ij v_j"
@@ -65,8 +65,8 @@ claims:
   - id: product-rule
     kind: identity
     text: "[f, gh] = g[f, h] + [f, g]h"
-    lhs: "PB(f, g*h)"
-    rhs: "g*PB(f, h) + PB(f, g)*h"
+    lhs: {tex: '\{f, gh\}'}
+    rhs: {tex: 'g\{f, h\} + \{f, g\} h'}
   - id: product-rule-long-way
     kind: derivation
     text: >-
@@ -77,15 +77,15 @@ claims:
       the generic functions of the first steps uses up the claim's symbolic budget (half the timeout, shared by all steps)
       before the last two steps are tried; every step is proved by expand when there is time (a harness gap, reported).
     steps:
-      - "PB(f, g*h)"
-      - "diff(f, q1)*diff(g*h, p1) - diff(f, p1)*diff(g*h, q1) + diff(f, q2)*diff(g*h, p2) - diff(f, p2)*diff(g*h, q2)"
-      - >-
-        diff(f, q1)*(diff(g, p1)*h + g*diff(h, p1)) - diff(f, p1)*(g*diff(h, q1) + diff(g, q1)*h)
-        + diff(f, q2)*(diff(g, p2)*h + g*diff(h, p2)) - diff(f, p2)*(g*diff(h, q2) + diff(g, q2)*h)
-      - >-
-        diff(f, q1)*diff(g, p1)*h - diff(f, p1)*diff(g, q1)*h + g*diff(f, q1)*diff(h, p1) - g*diff(f, p1)*diff(h, q1)
-        + diff(f, q2)*diff(g, p2)*h - diff(f, p2)*diff(g, q2)*h + g*diff(f, q2)*diff(h, p2) - g*diff(f, p2)*diff(h, q2)
-      - "PB(f, g)*h + g*PB(f, h)"
+      - {tex: '\{f, gh\}'}
+      - {tex: '\frac{\partial f}{\partial q_1}\frac{\partial (gh)}{\partial p_1} - \frac{\partial f}{\partial p_1}\frac{\partial (gh)}{\partial q_1} + \frac{\partial f}{\partial q_2}\frac{\partial (gh)}{\partial p_2} - \frac{\partial f}{\partial p_2}\frac{\partial (gh)}{\partial q_2}'}
+      - tex: >-
+          \frac{\partial f}{\partial q_1}\left(\frac{\partial g}{\partial p_1} h + g\frac{\partial h}{\partial p_1}\right) - \frac{\partial f}{\partial p_1}\left(g\frac{\partial h}{\partial q_1} + \frac{\partial g}{\partial q_1} h\right)
+          + \frac{\partial f}{\partial q_2}\left(\frac{\partial g}{\partial p_2} h + g\frac{\partial h}{\partial p_2}\right) - \frac{\partial f}{\partial p_2}\left(g\frac{\partial h}{\partial q_2} + \frac{\partial g}{\partial q_2} h\right)
+      - tex: >-
+          \frac{\partial f}{\partial q_1}\frac{\partial g}{\partial p_1} h - \frac{\partial f}{\partial p_1}\frac{\partial g}{\partial q_1} h + g\frac{\partial f}{\partial q_1}\frac{\partial h}{\partial p_1} - g\frac{\partial f}{\partial p_1}\frac{\partial h}{\partial q_1}
+          + \frac{\partial f}{\partial q_2}\frac{\partial g}{\partial p_2} h - \frac{\partial f}{\partial p_2}\frac{\partial g}{\partial q_2} h + g\frac{\partial f}{\partial q_2}\frac{\partial h}{\partial p_2} - g\frac{\partial f}{\partial p_2}\frac{\partial h}{\partial q_2}
+      - {tex: '\{f, g\} h + g\{f, h\}'}
 unchecked:
   - text: "doing this for the other two double Poisson brackets, we get 4 more terms, for a total of 6 ... All the other terms are made of second partials of u or v and disappear in the same manner."
     reason: "the count of terms is prose; the cancellation is checked for the w terms (second-partials-of-w) and the whole identity twice (jacobi, jacobi-index-form)"
