@@ -295,3 +295,12 @@ def test_levi_civita_and_kronecker_delta_of_tensor_indices(parser):
     assert tex(indexed, r"\varepsilon_{ijk} \delta_{ij}") == indexed.expression("eps(i, j, k)*delta(i, j)")
     with pytest.raises(SpecError, match="delta_ij"):
         tex(parser, r"\delta_{ij}")  # no indices: an undeclared name
+
+
+def test_a_fraction_after_an_unbraced_argument_ends_it(parser):
+    """\\cos\\theta\\frac{a}{b} is cos(theta) a/b, not cos(theta a/b) (a silent change of meaning before); a
+    fraction that is the argument's first element is the argument: \\sin\\frac{x}{2} is sin(x/2)."""
+    assert tex(parser, r"\cos\theta \frac{a}{b}") == parser.expression("cos(theta)*a/b")
+    assert tex(parser, r"\cos\theta \frac{\partial V}{\partial x}") == parser.expression("cos(theta)*diff(V, x)")
+    assert tex(parser, r"\sin\frac{x}{2}") == parser.expression("sin(x/2)")
+    assert tex(parser, r"\sin x \sqrt{y}") == parser.expression("sin(x)*sqrt(y)")

@@ -149,9 +149,8 @@ class _Translator:
         return value
 
     def sequence(self, elements):
-        """An implicit product. A function's argument is, in parentheses, the group right after it;
-        else every element up to the next function (\\sin x y = sin(x y), \\sin x \\cos y = sin(x) cos(y)).
-        A sum, a limit and d/dt take the rest of the product; an integral runs to its dx."""
+        """An implicit product. A function's argument is, in parentheses, the group right after it; else see
+        argument_end. A sum, a limit and d/dt take the rest of the product; an integral runs to its dx."""
         factors, i = [], 0
         while i < len(elements):
             element, head = elements[i], self.head(elements[i])
@@ -172,16 +171,22 @@ class _Translator:
             elif head == "FUNC" and after is not None and self.is_paren(after):
                 factor, i = self.function(element, self.arguments(after.children[0], 1)[0]), i + 2
             else:
-                end = i + 1
-                while head == "FUNC" and end < len(elements) and self.head(elements[end]) is None:
-                    end += 1
-                if head != "FUNC":
-                    end = len(elements)
+                end = self.argument_end(elements, i + 1) if head == "FUNC" else len(elements)
                 if end == i + 1:
                     self.fail(element, "a function or operator without its argument")
                 factor, i = self.apply(element, head, self.sequence(elements[i + 1:end])), end
             factors.append(factor)
         return _product(factors)
+
+    def argument_end(self, elements, start):
+        """Where an unbraced argument ends: at the next function or operator, or at a fraction or a root past
+        its first element (\\sin\\frac{x}{2} is sin(x/2), \\cos\\theta\\frac{a}{b} is cos(theta) a/b)."""
+        end = start
+        while end < len(elements) and self.head(elements[end]) is None and not (
+                end > start and isinstance(elements[end].children[0], lark.Tree)
+                and elements[end].children[0].data in ("frac", "sqrt", "root")):
+            end += 1
+        return end
 
     def head(self, element):
         """FUNC, SUM, INT, LIM, or OPERATOR (d/dt, a partial derivative) for an element that takes the
