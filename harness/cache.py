@@ -67,7 +67,9 @@ def run_context(settings: Settings) -> dict:
 
 
 def claim_key(claim: Claim, context: dict) -> str:
-    content = {"claim": claim.raw, "declarations": claim.problem.declared, "run": context}
+    # The global id too: the sampler's seed is derived from it, so that the same claim in two files is sampled
+    # at different points (and a cached record must equal what a cold run would write for this claim).
+    content = {"id": claim.global_id, "claim": claim.raw, "declarations": claim.problem.declared, "run": context}
     text = json.dumps(_plain(content), sort_keys=True, ensure_ascii=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()
 

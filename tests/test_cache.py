@@ -56,9 +56,12 @@ def test_changing_what_a_claim_says_or_declares_misses_the_cache(edit):
     assert _key(_changed(edit)) != _key()
 
 
-def test_the_file_name_source_and_title_are_not_in_the_key():
+def test_the_folder_source_and_title_are_not_in_the_key_but_the_global_id_is():
+    """The id (file stem/claim id) seeds the sampler, so it is in the key; where the file is, its source
+    and its title are not (a cached record takes them from the claim at hand)."""
     moved = _changed(lambda d: d.update(source={**d["source"], "page": 2}, title="elsewhere"))
-    assert claim_key(_claims(moved, "elsewhere/two.yaml")[0], run_context(SETTINGS)) == _key()
+    assert claim_key(_claims(moved, "elsewhere/one.yaml")[0], run_context(SETTINGS)) == _key()
+    assert claim_key(_claims(DOCUMENT, "problems/two.yaml")[0], run_context(SETTINGS)) != _key()
 
 
 @pytest.mark.parametrize("change", [
@@ -130,13 +133,17 @@ def test_a_warm_run_reuses_every_result_and_reports_as_the_cold_run(tmp_path):
     assert [r["seconds"] for r in warm] == [r["seconds"] for r in cold]
 
 
-def test_a_moved_claim_reuses_its_result_under_its_new_name(tmp_path):
+def test_a_claim_moved_to_another_folder_reuses_its_result_and_a_renamed_one_does_not(tmp_path):
+    """A cached record takes its file, title and source from the claim at hand; a renamed file gives its claims
+    new ids, which seed the sampler: they are checked again, as a cold run would."""
     store = ResultCache(tmp_path / "cache")
     run_claims(_claims(), SETTINGS, cache=store)
     moved = _changed(lambda d: d.update(title="moved"))
-    (warm, _) = run_claims(_claims(moved, "chapter/renamed.yaml"), SETTINGS, cache=store)
-    assert warm["cached"] and warm["id"] == "renamed/square" and warm["file"] == "chapter/renamed.yaml"
+    (warm, _) = run_claims(_claims(moved, "chapter/one.yaml"), SETTINGS, cache=store)
+    assert warm["cached"] and warm["id"] == "one/square" and warm["file"] == "chapter/one.yaml"
     assert warm["title"] == "moved"
+    (renamed, _) = run_claims(_claims(moved, "chapter/renamed.yaml"), SETTINGS, cache=store)
+    assert not renamed["cached"] and renamed["id"] == "renamed/square"
 
 
 @pytest.fixture
@@ -197,7 +204,8 @@ def test_the_cli_reruns_only_the_file_that_changed(tmp_path):
     assert uncached.returncode == 0 and "verdict cache" not in uncached.stdout
     cleared = subprocess.run([sys.executable, "-m", "harness.cli", "cache", "clear", "--cache-dir",
                               str(tmp_path / "cache")], capture_output=True, text=True, timeout=600)
-    assert cleared.returncode == 0 and "cleared 3 result(s)" in cleared.stdout  # one and two share two keys
+    # 5: one's two, two's two, and two's edited square (the id is in the key: it seeds the sampler)
+    assert cleared.returncode == 0 and "cleared 5 result(s)" in cleared.stdout
     assert len(ResultCache(tmp_path / "cache")) == 0
 
 
