@@ -279,6 +279,7 @@ def close(a, b, rel_tol=REL_TOL, abs_tol=ABS_TOL):
 GUARD_DIGITS = 5        # digits a sum of terms may lose to rounding, beyond the working precision
 MAX_DPS = 800           # how far a disagreement is pursued before the point counts as unsettled
 STABLE = mpmath.mpf(10) ** -3  # a difference whose leading digits survive a precision raise is real
+CERTIFIED_DIGITS = 15   # digits SymPy's strict evalf must get right of a counterexample's difference
 
 
 class Sides:
@@ -288,10 +289,10 @@ class Sides:
     def __init__(self, pairs, symbols):
         self.pairs, self.symbols = [tuple(sp.sympify(side) for side in pair) for pair in pairs], list(symbols)
         exprs, self.layout = [], []
-        for pair in pairs:
+        for pair in self.pairs:
             sides = []
             for side in pair:
-                terms = sp.Add.make_args(sp.sympify(side))
+                terms = sp.Add.make_args(side)
                 sides.append((len(exprs), len(terms), [t.has(sp.Integral) for t in terms]))
                 exprs.extend(terms)
             self.layout.append(sides)
@@ -316,7 +317,6 @@ class Sides:
             result.append((a, b, noise_a, noise_b))
         return result
 
-
     def certified_difference(self, i, point):
         """lhs_i - rhs_i at point by SymPy's evalf, which raises its working precision until the digits it
         returns are right (strict): None when they cannot be (an exact zero that mpmath computed as a number
@@ -332,9 +332,6 @@ class Sides:
         except EVALUATION_ERRORS:
             return NotImplemented
         return value if value.is_number else NotImplemented
-
-
-CERTIFIED_DIGITS = 15
 
 
 def agreement(a, b, noise_a, noise_b, rel_tol=REL_TOL, abs_tol=0):
