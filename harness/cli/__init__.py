@@ -108,6 +108,16 @@ def _writable(path, option, folder=False):
                                  param_hint=option) from None
 
 
+# The options of a check, shared by `run` and `explain`.
+_samples_option = click.option("--samples", default=DEFAULTS.samples, show_default=True,
+                               type=click.IntRange(1, 100_000), help="Valid sample points per claim.")
+_seed_option = click.option("--seed", default=DEFAULTS.seed, show_default=True, type=int,
+                            help="Seed of the sampler (runs are reproducible).")
+_timeout_option = click.option("--timeout", default=DEFAULTS.timeout, show_default=True,
+                               type=click.FloatRange(min=0.5), help="Seconds per claim.")
+_backend_option = click.option("--backend", type=click.Choice(BACKEND_CHOICES), default=DEFAULT_BACKEND,
+                               show_default=True,
+                               help="The computer algebra: SymPy, Maxima, or both (both: every installed one).")
 _cache_dir_option = click.option(
     "--cache-dir", type=click.Path(file_okay=False), envvar=CACHE_DIRECTORY_ENV, show_envvar=True,
     help=f"The verdict cache's folder (default: {CACHE_DIRECTORY} at the project root).")
@@ -171,9 +181,9 @@ def main(ctx, color):
 @click.option("--json", "json_path", type=click.Path(dir_okay=False), help="Write the JSON report here.")
 @click.option("--junit", "junit_path", type=click.Path(dir_okay=False), help="Write JUnit XML here.")
 @click.option("--html", "html_dir", type=click.Path(file_okay=False), help="Write the HTML report to DIR/index.html.")
-@click.option("--samples", default=DEFAULTS.samples, show_default=True, type=click.IntRange(1, 100_000), help="Valid sample points per claim.")
-@click.option("--seed", default=DEFAULTS.seed, show_default=True, type=int, help="Seed of the sampler (runs are reproducible).")
-@click.option("--timeout", default=DEFAULTS.timeout, show_default=True, type=click.FloatRange(min=0.5), help="Seconds per claim.")
+@_samples_option
+@_seed_option
+@_timeout_option
 @click.option("--jobs", "-j", default=DEFAULT_JOBS, show_default=True, type=_Jobs(),
               help="Claims checked at once; auto: one per CPU.")
 @click.option("-k", "patterns", multiple=True, metavar="PATTERN",
@@ -181,8 +191,7 @@ def main(ctx, color):
                    "(with * ? [ ]); repeat -k for several, a claim matching any. Unlike pytest's -k, there "
                    "are no and/or/not expressions.")
 @click.option("--kind", type=click.Choice(sorted(all_kinds())), help="Only claims of this kind.")
-@click.option("--backend", type=click.Choice(BACKEND_CHOICES), default=DEFAULT_BACKEND, show_default=True,
-              help="The computer algebra: SymPy, Maxima, or both (both: every installed one).")
+@_backend_option
 @_cache_dir_option
 @click.option("--no-cache", is_flag=True, help="Check every claim again; neither read nor write the cache.")
 def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, patterns, kind, backend, cache_dir, no_cache):

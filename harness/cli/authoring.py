@@ -8,10 +8,10 @@ import click
 from rich.text import Text
 
 from harness import cli
-from harness.cli import _load, main
+from harness.cli import _backend_option, _load, _samples_option, _seed_option, _timeout_option, main
 from harness.language.errors import printable
 from harness.language.verdicts import expectation
-from harness.settings import BACKEND_CHOICES, DEFAULT_BACKEND, DEFAULTS, Settings
+from harness.settings import Settings
 
 EXPLAIN_WIDTH = 600  # characters of one parsed field that `explain` shows
 
@@ -19,10 +19,10 @@ EXPLAIN_WIDTH = 600  # characters of one parsed field that `explain` shows
 @main.command()
 @click.argument("claim_id")
 @click.argument("paths", nargs=-1, type=click.Path())
-@click.option("--samples", default=DEFAULTS.samples, show_default=True, type=click.IntRange(1, 100_000))
-@click.option("--seed", default=DEFAULTS.seed, show_default=True, type=int)
-@click.option("--timeout", default=DEFAULTS.timeout, show_default=True, type=click.FloatRange(min=0.5))
-@click.option("--backend", type=click.Choice(BACKEND_CHOICES), default=DEFAULT_BACKEND, show_default=True)
+@_samples_option
+@_seed_option
+@_timeout_option
+@_backend_option
 def explain(claim_id, paths, samples, seed, timeout, backend):
     """Check one claim (CLAIM_ID: file stem/claim id, or a unique part of it) and show why its verdict is what it
     is: its parsed fields, each backend's strategies and residue, the sample points, the counterexample."""
