@@ -1,11 +1,16 @@
 import sympy as sp
 
+from harness.language.dimensions import ENERGY
 from harness.language.fields import Expr
 from harness.language.kinds import Comparison, kind
 from harness.language.vocabulary import poisson_bracket
 
 
-@kind("constant-of-motion", needs=("canonical",),
+def dimensions(claim, d):
+    d.relation("hamiltonian (an energy)", claim.fields["hamiltonian"], ENERGY)
+
+
+@kind("constant-of-motion", needs=("canonical",), dimensions=dimensions,
       fields={"quantity": Expr("the claimed constant, in the canonical variables and t"),
               "hamiltonian": Expr("the Hamiltonian")})
 def check(claim, engine):

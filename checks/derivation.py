@@ -10,7 +10,14 @@ def validate(claim):
                         hint="write the expressions of the chain, or use an identity claim (lhs = rhs)")
 
 
-@kind("derivation", fields={"steps": ExprList("expressions, each claimed equal to the next")}, validate=validate)
+def dimensions(claim, d):
+    steps = claim.fields["steps"]
+    for i in range(len(steps) - 1):
+        d.pairs(f"step {i + 1} = step {i + 2}", steps[i], steps[i + 1])
+
+
+@kind("derivation", fields={"steps": ExprList("expressions, each claimed equal to the next")}, validate=validate,
+      dimensions=dimensions)
 def check(claim, engine):
     """A chain of equalities: a verdict per step; the claim fails at its first step that does not hold."""
     steps = claim.fields["steps"]

@@ -2,6 +2,7 @@
 
 import sympy as sp
 
+from harness.language.dimensions import ANY, ENERGY, ONE, TIME
 from harness.language.errors import SpecError
 from harness.language.fields import Equations, Expr, ExprList, ExprMap, Names, written
 from harness.language.kinds import Comparison, kind
@@ -70,7 +71,25 @@ def validate(claim):
     claimed_equations(claim)
 
 
+def dimensions(claim, d):
+    """L is an energy, a dissipation function an energy per time, a generalized force an energy per its
+    coordinate; a multiplier is an energy per its constraint (lambda df/dq is such a force)."""
+    f, coordinates = claim.fields, claim.problem.table.coordinates
+    for multiplier, constraint in zip(claim.names.values(), f["constraints"] or []):
+        d.declare(multiplier, ENERGY / _nonzero(d.of(constraint)))
+    d.relation("lagrangian (an energy)", f["lagrangian"], ENERGY)
+    if f["dissipation"] is not None:
+        d.relation("dissipation (an energy per time)", f["dissipation"], ENERGY / TIME)
+    for name, force in (f["forces"] or {}).items():
+        d.relation(f"forces.{name} (an energy per {name})", force, ENERGY / d.of(coordinates[name]))
+
+
+def _nonzero(dimension):
+    return ONE if dimension is ANY else dimension
+
+
 @kind("equations-of-motion", needs=("coordinates",), local_names=multiplier_symbols, validate=validate,
+      dimensions=dimensions,
       fields={"lagrangian": Expr("the Lagrangian in the coordinates and their _dot derivatives"),
               "dissipation": Expr("Rayleigh dissipation function", required=False),
               "forces": ExprMap("coordinate -> generalized force", required=False),

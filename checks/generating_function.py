@@ -31,7 +31,15 @@ def _variables(claim):
     return old_vars, other_old, new_vars, other_new
 
 
-@kind("generating-function", needs=("canonical", "new_canonical"), validate=validate,
+def dimensions(claim, d):
+    """p = dF/dq and P = -dF/dQ (and the like): F has the dimension of q p, and of Q P."""
+    for name, expr in claim.fields["transform"].items():
+        d.relation(f"transform.{name} (as declared)", expr, d.named(name))
+    action = d.action("q p of each canonical pair", *claim.problem.canonical)
+    d.relation("F, q p and Q P", claim.fields["F"], action, d.action("Q P of each new pair", *claim.problem.new_canonical))
+
+
+@kind("generating-function", needs=("canonical", "new_canonical"), validate=validate, dimensions=dimensions,
       fields={"type": Choice(RELATIONS, description="F1(q,Q), F2(q,P), F3(p,Q) or F4(p,P)"),
               "F": Expr("the generating function"),
               "transform": ExprMap("new variable -> expression in the old canonical variables")})

@@ -1,6 +1,7 @@
 import sympy as sp
 
 from harness.language.errors import SpecError
+from harness.language.dimensions import ENERGY
 from harness.language.fields import Expr
 from harness.language.kinds import Comparison, kind
 
@@ -13,7 +14,14 @@ def validate(claim):
                         hint="canonical.p lists one momentum per coordinate, in the same order")
 
 
-@kind("hamiltonian", needs=("coordinates", "canonical"), validate=validate,
+def dimensions(claim, d):
+    d.relation("lagrangian (an energy)", claim.fields["lagrangian"], ENERGY)
+    d.relation("hamiltonian (an energy)", claim.fields["hamiltonian"], ENERGY)
+    d.relation("p q' (an energy) of each coordinate", ENERGY, *[p * d.table.jet_symbol(q, 1) for q, p in
+                                                              zip(claim.problem.table.coordinates.values(), claim.problem.canonical[1])])
+
+
+@kind("hamiltonian", needs=("coordinates", "canonical"), validate=validate, dimensions=dimensions,
       fields={"lagrangian": Expr("the Lagrangian in the coordinates and their _dot derivatives"),
               "hamiltonian": Expr("the claimed Hamiltonian in the coordinates and the momenta of canonical.p")})
 def check(claim, engine):

@@ -64,7 +64,13 @@ def exterior_derivative(form, variables):
     return out
 
 
-@kind("holonomic", fields={
+def dimensions(claim, d):
+    """The terms a_i dx_i of each constraint form agree."""
+    for k, form in enumerate(claim.fields["pfaffian"]):
+        d.relation(f"the terms of form {k + 1}", *[coefficient * variable for variable, coefficient in form.items()])
+
+
+@kind("holonomic", dimensions=dimensions, fields={
     "pfaffian": Pfaffians("variable -> coefficient of d(variable); a list for several constraints"),
     "integrable": Flag("false: the text claims the constraints are nonholonomic (default true)", required=False,
                        default=True)})

@@ -23,7 +23,15 @@ def symplectic_matrix(n):
     return sp.Matrix(sp.BlockMatrix([[sp.zeros(n), sp.eye(n)], [-sp.eye(n), sp.zeros(n)]]))
 
 
-@kind("symplectic", needs=("canonical", "new_canonical"), validate=transformation,
+def dimensions(claim, d):
+    """Each new variable has its declared dimension, and M^T J M = J needs [Q P] = [q p]."""
+    for name, expr in claim.fields["transform"].items():
+        d.relation(f"transform.{name} (as declared)", expr, d.named(name))
+    d.relation("q p and Q P", d.action("q p of each canonical pair", *claim.problem.canonical),
+               d.action("Q P of each new pair", *claim.problem.new_canonical))
+
+
+@kind("symplectic", needs=("canonical", "new_canonical"), validate=transformation, dimensions=dimensions,
       fields={"transform": ExprMap("new variable -> expression in the old canonical variables")})
 def check(claim, engine):
     """The transformation satisfies M^T J M = J, M the Jacobian of (Q, P) with respect to (q, p)."""

@@ -5,7 +5,11 @@ from harness.language.kinds import kind
 from harness.language.verdicts import Outcome
 
 
-@kind("value", fields={"expr": Expr("the expression whose value is claimed; every symbol fixed by 'given'"),
+def dimensions(claim, d):
+    d.relation("expr = value", claim.fields["expr"], claim.fields["value"])
+
+
+@kind("value", dimensions=dimensions, fields={"expr": Expr("the expression whose value is claimed; every symbol fixed by 'given'"),
                        "value": Expr("the claimed value"),
                        "tolerance": Number("relative tolerance (default 1e-9)", required=False),
                        "abs_tolerance": Number("absolute tolerance, instead of a relative one", required=False)})

@@ -24,7 +24,8 @@ from harness.language.errors import SpecError
 from harness.language.jet import evaluate_all
 from harness.language.kinds import all_kinds
 from harness.language.spec import Claim
-from harness.language.verdicts import Outcome, Verdict, is_ok
+from harness.language import dimensions
+from harness.language.verdicts import Outcome, Part, Verdict, is_ok
 from harness.report.mathml import claim_math
 from harness.settings import Settings
 
@@ -33,12 +34,29 @@ MAX_RESULT_TEXT = 10_000  # characters of each text a worker reports (a printed 
 
 
 def check_claim(claim: Claim, settings: Settings) -> Outcome:
-    """The claim's kind decides it; any failure of the check becomes an `error` verdict."""
-    check = all_kinds()[claim.kind].check
+    """The dimension check, then the claim's kind decides it; any failure becomes an `error` verdict."""
+    dims = _guarded(dimensions.check_claim, claim)
+    if isinstance(dims, Outcome):
+        return dims
+    if dims is not None and not dims["consistent"]:  # refuted whatever the calculus would say
+        outcome = Outcome(Verdict.REFUTED, f"dimensions: {dims['detail']}",
+                          parts=[Part("dimensions", Verdict.REFUTED, dims["detail"])], failing_part=0)
+    else:
+        outcome = _guarded(_decide, claim, settings)
+    outcome.dimensions = dims
+    return outcome
+
+
+def _decide(claim: Claim, settings: Settings) -> Outcome:
+    # The parser leaves derivatives unevaluated (so that loading is cheap): carry them out here.
+    claim = dataclasses.replace(claim, fields=evaluate_all(claim.fields), where=evaluate_all(claim.where))
+    return all_kinds()[claim.kind].check(claim, Engine(claim, settings))
+
+
+def _guarded(function, *args):
+    """function(*args), or the error Outcome of what it raised."""
     try:
-        # The parser leaves derivatives unevaluated (so that loading is cheap): carry them out here.
-        claim = dataclasses.replace(claim, fields=evaluate_all(claim.fields), where=evaluate_all(claim.where))
-        return check(claim, Engine(claim, settings))
+        return function(*args)
     except SpecError as exc:
         return Outcome.error(exc.problem + (f" (field {exc.field!r})" if exc.field else "")
                              + (f" (hint: {exc.hint})" if exc.hint else ""))
@@ -69,6 +87,7 @@ def record(claim: Claim, outcome: Outcome, seconds: float, backends: tuple[str, 
         "detail": _cut_texts(outcome.detail),
         "seconds": round(seconds, 3),
         "math": claim_math(claim),
+        "dimensions": outcome.dimensions,
         "cached": False,
     }
 

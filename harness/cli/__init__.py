@@ -410,12 +410,32 @@ def _read_report(path):
 @main.command()
 @click.argument("paths", nargs=-1, type=click.Path())
 def lint(paths):
-    """Validate the specs under PATHS without checking them."""
+    """Validate the specs under PATHS, and their dimensions, without checking them."""
     problems = _load(paths)
     n = sum(len(p.claims) for p in problems)
     if not n:
         _nothing_selected(problems, None, None)
+    errors = _dimension_errors(problems)
+    if errors:
+        err.print(f"{errors} claim(s) expected to hold are dimensionally inconsistent")
+        sys.exit(1)
     out.print(f"{len(problems)} file(s), {n} claim(s): all valid")
+
+
+def _dimension_errors(problems):
+    """Print each claim that fails the dimension check (a warning for a claim expected to be refuted);
+    the number expected to hold."""
+    from harness.language import dimensions  # sympy.physics.units: loaded only where a file declares dimensions
+    errors = 0
+    for claim in (c for p in problems if p.dimensions is not None for c in p.claims):
+        result = dimensions.check_claim(claim)
+        if result["consistent"]:
+            continue
+        errors += claim.expect
+        label = Text("dimension error ", style="red") if claim.expect else Text("dimension warning ", style="yellow")
+        err.print(label + Text(f"{claim.file}: {claim.id}: {result['detail']}"
+                               + ("" if claim.expect else " (the claim is expected to be refuted)")), soft_wrap=True)
+    return errors
 
 
 @main.command()

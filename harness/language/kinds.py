@@ -17,6 +17,13 @@ What a kind declares (the arguments of @kind):
                indices, Lagrange multipliers), visible to its expressions.
   validate     (claim) -> None, raising SpecError: what can be said wrong without calculus, at lint time.
                It must be cheap: no simplification, no expansion.
+  dimensions   (claim, d) -> None: how the dimensions of its fields relate, for a file that declares
+               dimensions (harness/language/dimensions.py). Every expression is already checked to be
+               consistent in itself; the hook states the relations between them with d.relation(label,
+               *items) (items: expressions, matrices, or Dimensions such as dimensions.ENERGY), which raises
+               DimensionError naming the two that disagree. d.of(expr) is a dimension, d.named(name) a
+               declared one, d.declare(symbol, dimension) binds a kind's own name (a multiplier).
+               A kind without it has its expressions checked one by one only.
 
 What its check receives:
   claim        a harness.language.spec.Claim whose fields are parsed and whose derivatives are carried out.
@@ -92,16 +99,17 @@ class Kind:
     local_names: Callable | None = None
     needs: tuple = ()
     validate: Callable | None = None
+    dimensions: Callable | None = None
 
 
-def kind(name, *, fields, local_names=None, needs=(), validate=None):
+def kind(name, *, fields, local_names=None, needs=(), validate=None, dimensions=None):
     """Register the decorated function as the check of claims of this kind."""
 
     def register(check):
         if name in KINDS:
             raise RuntimeError(f"claim kind {name!r} registered twice")
         KINDS[name] = Kind(name, check, fields, (check.__doc__ or "").strip().splitlines()[0], local_names,
-                           tuple(needs), validate)
+                           tuple(needs), validate, dimensions)
         return check
 
     return register

@@ -35,6 +35,8 @@ SYMBOL = {
             "range": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2,
                       "description": "sampling range [low, high]"},
             "function": {**NAMES, "description": "a generic function of these arguments"},
+            "dimension": {"type": ["string", "integer"],
+                          "description": "with dimensions: true, e.g. \"M*L**2/T**2\" (a function: its value's), 1 for none"},
         }},
     ]
 }
@@ -68,6 +70,8 @@ BASE = {
         "title": {"type": "string"},
         "symbols": {"type": "object", "propertyNames": NAME, "additionalProperties": SYMBOL},
         "coordinates": NAMES,
+        "dimensions": {"type": "boolean",
+                       "description": "true: every name declares its dimension, and every claim is checked for them"},
         "canonical": {"type": "object", "additionalProperties": False, "required": ["q", "p"],
                       "properties": {"q": NAMES, "p": NAMES}},
         "new_canonical": {"type": "object", "additionalProperties": False, "required": ["q", "p"],

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -9,6 +10,7 @@ import sympy as sp
 import yaml
 
 from harness.language.errors import SpecError
+from harness.language.kinds import all_kinds
 from harness.language.parser import ExpressionParser
 from harness.language.schema import validate_claim, validate_problem
 from harness.language.symbols import Declaration, SymbolTable
@@ -31,6 +33,7 @@ class Problem:
     claims: list = field(default_factory=list)
     unchecked: list = field(default_factory=list)
     declared: dict = field(default_factory=dict)  # the declarations as written: what a claim may depend on
+    dimensions: dict | None = None  # name -> Dimension, when the file declares dimensions (dimensions.py)
 
     @property
     def stem(self):
@@ -176,7 +179,8 @@ def build_problem(document, path):
     problem = Problem(path, document["source"], document.get("title", ""), table,
                       _canonical(document, "canonical", table, path), _canonical(document, "new_canonical", table, path),
                       unchecked=document.get("unchecked", []),
-                      declared={k: v for k, v in document.items() if k not in NOT_DECLARATIONS})
+                      declared={k: v for k, v in document.items() if k not in NOT_DECLARATIONS},
+                      dimensions=_dimensions(document, path))
     seen = set()
     for index, raw in enumerate(document["claims"]):
         claim = _load_claim(problem, raw, index)
@@ -189,6 +193,28 @@ def build_problem(document, path):
             raise SpecError(f"'corrects' names {claim.corrects!r}, which is not a claim of this file",
                             file=path, claim=claim.id, field="corrects")
     return problem
+
+
+def _dimensions(document, path):
+    """name -> Dimension of every symbol, coordinate and generic function, when the file opts in; else None."""
+    symbols = document.get("symbols") or {}
+    written = {name: spec["dimension"] for name, spec in symbols.items() if isinstance(spec, dict) and "dimension" in spec}
+    if not document.get("dimensions"):
+        if written:
+            name = next(iter(written))
+            raise SpecError(f"{name} declares a dimension, and the file does not declare dimensions", file=path,
+                            field=f"symbols.{name}.dimension",
+                            hint="add 'dimensions: true' at the top level; then every name declares its dimension")
+        return None
+    from harness.language import dimensions  # sympy.physics.units, loaded for the files that need it
+    for name in [*(document.get("coordinates") or []), *symbols]:
+        if name not in written:
+            raise SpecError(f"{name} has no dimension, and the file declares dimensions", file=path,
+                            field=f"symbols.{name}",
+                            hint=f'declare it as {name}: {{real: true, dimension: "L"}} (1 for a pure number); '
+                                 "t is T")
+    return {name: dimensions.parse(text, where=dict(file=path, field=f"symbols.{name}.dimension"))
+            for name, text in written.items()}
 
 
 def _canonical(document, key, table, path):
@@ -218,33 +244,71 @@ def _load_claim(problem, raw, index):
         if not present:
             raise SpecError(f"a {kind.name} claim needs the problem's {need!r}", **where, field="kind",
                             hint=f"add '{need}:' at the top level of the file")
-    parser = ExpressionParser(problem.table, problem.canonical)
-    local, declarations = {}, {}
-    if kind.local_names:
+    parser, local, declarations = _claim_parser(problem, kind, raw, where)
+    parser = _parse_given(raw, parser, where, bind=lambda name, value: value)
+    claim = Claim(problem, raw["id"], raw["kind"], raw["text"], raw.get("expect", True),
+                  _parse_conditions(raw, parser, where), _parse_fields(kind, raw, parser, where), raw,
+                  names=local, declarations=declarations, note=raw.get("note"), erratum=raw.get("erratum"),
+                  corrects=raw.get("corrects"))
+    if kind.validate:
         try:
-            local = kind.local_names(raw, problem.table)
+            kind.validate(claim)
         except SpecError as exc:
             raise exc.located(**where)
-        clash = [name for name in local if problem.table.lookup(name) is not None]
-        if clash:
-            raise SpecError(f"{', '.join(clash)} is already declared in the problem", **where,
-                            hint="a claim's own names (indices, multipliers) must be new")
-        parser = parser.with_local(local)
-        declarations = {s: Declaration(s.name, frozenset(["integer" if s.is_integer else "real"]))
-                        for s in local.values() if isinstance(s, sp.Symbol)}
-    given = {}
+    return claim
+
+
+def reparsed(claim, bind):
+    """The claim parsed again with each given name standing for bind(name, its value) instead of its value:
+    what the dimension check reads, the claim as written."""
+    kind = all_kinds()[claim.kind]
+    where = dict(file=claim.problem.path, claim=claim.id)
+    parser, _, _ = _claim_parser(claim.problem, kind, claim.raw, where)
+    parser = _parse_given(claim.raw, parser, where, bind)
+    return dataclasses.replace(claim, where=_parse_conditions(claim.raw, parser, where),
+                               fields=_parse_fields(kind, claim.raw, parser, where))
+
+
+def _claim_parser(problem, kind, raw, where):
+    """The parser of a claim's expressions, its own names (indices, multipliers), and how to sample those."""
+    parser = ExpressionParser(problem.table, problem.canonical)
+    if not kind.local_names:
+        return parser, {}, {}
+    try:
+        local = kind.local_names(raw, problem.table)
+    except SpecError as exc:
+        raise exc.located(**where)
+    clash = [name for name in local if problem.table.lookup(name) is not None]
+    if clash:
+        raise SpecError(f"{', '.join(clash)} is already declared in the problem", **where,
+                        hint="a claim's own names (indices, multipliers) must be new")
+    declarations = {s: Declaration(s.name, frozenset(["integer" if s.is_integer else "real"]))
+                    for s in local.values() if isinstance(s, sp.Symbol)}
+    return parser.with_local(local), local, declarations
+
+
+def _parse_given(raw, parser, where, bind):
+    """The parser with each given name defined, in order: a name stands for bind(name, its value)."""
     for name, text in (raw.get("given") or {}).items():
         try:
-            given[name] = parser.expression(text)
+            value = parser.expression(text)
         except SpecError as exc:
             raise exc.located(**where, field=f"given.{name}")
-        parser = parser.with_local({name: given[name]}, texts={name: text})
+        parser = parser.with_local({name: bind(name, value)}, texts={name: text})
+    return parser
+
+
+def _parse_conditions(raw, parser, where):
     conditions = []
     for i, text in enumerate(raw.get("where") or []):
         try:
             conditions.append(parser.condition(text))
         except SpecError as exc:
             raise exc.located(**where, field=f"where[{i}]")
+    return conditions
+
+
+def _parse_fields(kind, raw, parser, where):
     fields = {}
     for name, field_type in kind.fields.items():
         if name not in raw:
@@ -256,11 +320,4 @@ def _load_claim(problem, raw, index):
             sub = exc.field
             exc.field = None
             raise exc.located(**where, field=f"{name}.{sub}" if sub else name)
-    claim = Claim(problem, raw["id"], raw["kind"], raw["text"], raw.get("expect", True), conditions, fields, raw,
-                  names=local, declarations=declarations, note=raw.get("note"), erratum=raw.get("erratum"), corrects=raw.get("corrects"))
-    if kind.validate:
-        try:
-            kind.validate(claim)
-        except SpecError as exc:
-            raise exc.located(**where)
-    return claim
+    return fields

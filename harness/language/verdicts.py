@@ -76,6 +76,7 @@ class Outcome:
     counterexample: dict | None = None
     parts: list = field(default_factory=list)
     failing_part: int | None = None  # index into parts of the part that decided a failure
+    dimensions: dict | None = None   # the dimension check (harness/language/dimensions.py), None: not declared
 
     @classmethod
     def of_parts(cls, parts: list[Part], what: str = "part") -> Outcome:
