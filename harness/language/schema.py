@@ -68,6 +68,7 @@ BASE = {
                    "properties": {"document": {"type": "string"}, "chapter": {"type": ["integer", "string"]},
                                   "problem": {"type": "string"}, "page": {"type": "integer", "minimum": 1}}},
         "title": {"type": "string"},
+        "note": {"type": "string", "description": "about the whole file: its conventions, its units"},
         "symbols": {"type": "object", "propertyNames": NAME, "additionalProperties": SYMBOL},
         "coordinates": NAMES,
         "dimensions": {"type": "boolean",

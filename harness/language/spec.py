@@ -18,7 +18,7 @@ from harness.language.symbols import Declaration, SymbolTable
 MAX_SPEC_BYTES = 1_000_000  # bytes of a spec file, and characters of its YAML with the aliases expanded
 # The top-level fields of a file that no claim's verdict reads: where it is from, its claims, what it leaves
 # unchecked. Every other field (symbols, coordinates, canonical, ... and any added later) is a declaration.
-NOT_DECLARATIONS = ("source", "title", "claims", "unchecked")
+NOT_DECLARATIONS = ("source", "title", "note", "claims", "unchecked")
 MAX_YAML_DEPTH = 40         # nesting of YAML collections (the library needs 6)
 
 
