@@ -6,7 +6,12 @@ from harness.language.verdicts import Outcome
 
 
 def dimensions(claim, d):
-    d.relation("expr = value", claim.fields["expr"], claim.fields["value"])
+    """A value written as a bare number is a quantity in the text's units; a value with names agrees with expr."""
+    expr, value = claim.fields["expr"], claim.fields["value"]
+    if value.free_symbols:
+        d.relation("expr = value", expr, value)
+    else:
+        d.relation("expr", expr)
 
 
 @kind("value", dimensions=dimensions, fields={"expr": Expr("the expression whose value is claimed; every symbol fixed by 'given'"),

@@ -22,7 +22,9 @@ def test_case_file(path):
         problems = []
         if result["verdict"] != expected["verdict"]:
             problems.append(f"verdict {result['verdict']}, expected {expected['verdict']} ({result['detail']})")
-        if result["verdict"] == "refuted":
+        problems += _dimension_problems(result, expected.get("dimensions"))
+        dimensional = bool(result["dimensions"]) and not result["dimensions"]["consistent"]
+        if result["verdict"] == "refuted" and not dimensional:
             example = result["counterexample"]
             if not example:
                 problems.append("a refutation without a counterexample")
@@ -37,6 +39,33 @@ def test_case_file(path):
         if problems:
             failures.append(f"{result['id']}: " + "; ".join(problems))
     assert not failures, "\n".join(failures)
+
+
+def _dimension_problems(result, expected):
+    """expected: "consistent", or a fragment of the inconsistency's detail (None: the file declares none)."""
+    found = result["dimensions"]
+    if expected is None:
+        return [] if found is None else [f"a dimension check ran: {found}"]
+    if found is None:
+        return ["no dimension check"]
+    if expected == "consistent":
+        return [] if found["consistent"] else [f"dimensions inconsistent: {found['detail']}"]
+    if expected not in found["detail"]:
+        return [f"dimensions: {expected!r} not in {found['detail']!r}"]
+    if not found["consistent"] and not result["detail"].startswith("dimensions: "):
+        return [f"an inconsistent claim refuted otherwise: {result['detail']}"]
+    return []
+
+
+def test_every_kind_has_a_consistent_and_an_inconsistent_dimension_case():
+    problem, expectations = load_case_file(CASES / "dimensions.yaml")
+    seen = {}
+    for claim in problem.claims:
+        seen.setdefault(claim.kind, set()).add(expectations[claim.id]["verdict"] != "refuted"
+                                               or expectations[claim.id]["dimensions"] == "consistent")
+    from harness.language.kinds import all_kinds
+    for name in all_kinds():
+        assert seen.get(name) == {True, False}, f"kind {name} needs a consistent and an inconsistent dimension case"
 
 
 def test_every_kind_has_a_true_and_a_false_case():

@@ -49,7 +49,7 @@ def parse(text, *, where) -> Dimension:
     try:
         expr = ExpressionParser(table).expression(text)
     except SpecError as exc:
-        raise exc.located(**where)
+        raise SpecError(f"{text!r} is not a dimension: {exc.problem}", **where, hint=HINT) from None
     base = {table.names[name]: dimension for name, dimension in BASE.items()}
     result = ONE
     for factor in sp.Mul.make_args(expr):
@@ -380,10 +380,14 @@ def check_claim(claim) -> dict | None:
 
 
 def _consistent(d, label, value):
-    try:
-        d.agree(label, value)
-    except DimensionError as exc:
-        raise DimensionError(f"{label}: {exc}") from None
+    """Each entry of value consistent in itself (the entries of a matrix may differ: a mass matrix's do)."""
+    entries = list(_entries([value]))
+    for index, entry in enumerate(entries):
+        where = f"{label}, entry {index + 1}" if len(entries) > 1 else label
+        try:
+            d.of(entry)
+        except DimensionError as exc:
+            raise DimensionError(f"{where}: {exc}") from None
 
 
 def _as_written(claim, d):

@@ -1,11 +1,14 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.22", page: 40}
 title: Lagrangian and equations of motion of the plane double pendulum
+dimensions: true
 symbols:
-  m1: positive
-  m2: positive
-  l1: positive
-  l2: positive
-  g: positive
+  m1: {positive: true, dimension: M}
+  m2: {positive: true, dimension: M}
+  l1: {positive: true, dimension: L}
+  l2: {positive: true, dimension: L}
+  g: {positive: true, dimension: "L/T**2"}
+  theta1: {real: true, dimension: 1}
+  theta2: {real: true, dimension: 1}
 coordinates: [theta1, theta2]
 claims:
   - id: t1

@@ -1,10 +1,12 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.23", page: 42}
 title: Vertical fall with a dissipation function kv^2/2
+dimensions: true
 symbols:
-  m: positive
-  g: positive
-  k: positive
-  C: real
+  m: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  k: {positive: true, dimension: "M/T"}
+  C: {real: true, dimension: "L/T"}
+  z: {real: true, dimension: L}
 coordinates: [z]
 claims:
   - id: eom-printed

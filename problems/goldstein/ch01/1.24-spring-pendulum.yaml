@@ -1,16 +1,18 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.24", page: 44}
 title: The spring pendulum (a mass on a spring of rest length La swinging in a vertical plane)
+dimensions: true
 symbols:
-  m: positive
-  g: positive
-  k: positive
-  La: positive
-  A: real
-  B: real
-  ph: real
-  php: real
-  x: real
-  r: {positive: true, range: [0.5, 3]}
+  m: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  k: {positive: true, dimension: "M/T**2"}
+  La: {positive: true, dimension: L}
+  A: {real: true, dimension: L}
+  B: {real: true, dimension: 1}
+  ph: {real: true, dimension: 1}
+  php: {real: true, dimension: 1}
+  x: {real: true, dimension: L}
+  r: {positive: true, range: [0.5, 3], dimension: L}
+  theta: {real: true, dimension: 1}
 coordinates: [r, theta]
 claims:
   - id: kinetic-energy

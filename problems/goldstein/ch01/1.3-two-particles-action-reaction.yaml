@@ -1,21 +1,31 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.3", page: 9}
 title: Two particles obeying M R'' = F(e) and dL/dt = N(e) satisfy the weak and strong laws of action and reaction
+note: >-
+  Dimensions: (a1, a2, a3) are the components of the internal force F21 and, in cross-product-magnitude,
+  of the generic vector A; (b1, b2, b3), those of B, are taken as lengths (the product in question is r12 x F21).
+dimensions: true
 symbols:
-  m1: positive
-  m2: positive
-  F1x: real
-  F1y: real
-  F1z: real
-  F2x: real
-  F2y: real
-  F2z: real
-  a1: real
-  a2: real
-  a3: real
-  b1: real
-  b2: real
-  b3: real
-  lam: real
+  m1: {positive: true, dimension: M}
+  m2: {positive: true, dimension: M}
+  F1x: {real: true, dimension: "M*L/T**2"}
+  F1y: {real: true, dimension: "M*L/T**2"}
+  F1z: {real: true, dimension: "M*L/T**2"}
+  F2x: {real: true, dimension: "M*L/T**2"}
+  F2y: {real: true, dimension: "M*L/T**2"}
+  F2z: {real: true, dimension: "M*L/T**2"}
+  a1: {real: true, dimension: "M*L/T**2"}
+  a2: {real: true, dimension: "M*L/T**2"}
+  a3: {real: true, dimension: "M*L/T**2"}
+  b1: {real: true, dimension: L}
+  b2: {real: true, dimension: L}
+  b3: {real: true, dimension: L}
+  lam: {real: true, dimension: "M/T**2"}
+  x1: {real: true, dimension: L}
+  y1: {real: true, dimension: L}
+  z1: {real: true, dimension: L}
+  x2: {real: true, dimension: L}
+  y2: {real: true, dimension: L}
+  z2: {real: true, dimension: L}
 coordinates: [x1, y1, z1, x2, y2, z2]
 claims:
   - id: internal-forces-cancel

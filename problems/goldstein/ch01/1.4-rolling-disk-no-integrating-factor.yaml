@@ -1,13 +1,16 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.4", page: 10}
 title: No integrating factor exists for either rolling-disk constraint
+note: >-
+  Dimensions: the trial integrating factors f(x, phi) and h(y, phi) are taken as pure numbers.
+dimensions: true
 symbols:
-  a: positive
-  x: real
-  y: real
-  theta: real
-  phi: real
-  f: {function: [x, phi]}
-  h: {function: [y, phi]}
+  a: {positive: true, dimension: L}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  theta: {real: true, dimension: 1}
+  phi: {real: true, dimension: 1}
+  f: {function: [x, phi], dimension: 1}
+  h: {function: [y, phi], dimension: 1}
 claims:
   - id: first-equation-nonholonomic
     kind: holonomic

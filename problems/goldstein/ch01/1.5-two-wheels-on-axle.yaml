@@ -1,15 +1,21 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.5", page: 12}
 title: Two wheels on a common axle - two nonholonomic constraints and one holonomic constraint
+dimensions: true
 symbols:
-  a: positive
-  b: positive
-  C: real
-  v: real
-  dx: real
-  dy: real
-  dtheta: real
-  dphi: real
-  dphip: real
+  a: {positive: true, dimension: L}
+  b: {positive: true, dimension: L}
+  C: {real: true, dimension: 1}
+  v: {real: true, dimension: "L/T"}
+  dx: {real: true, dimension: L}
+  dy: {real: true, dimension: L}
+  dtheta: {real: true, dimension: 1}
+  dphi: {real: true, dimension: 1}
+  dphip: {real: true, dimension: 1}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  theta: {real: true, dimension: 1}
+  phi: {real: true, dimension: 1}
+  phip: {real: true, dimension: 1}
 coordinates: [x, y, theta, phi, phip]
 claims:
   - id: contact-point-x-rates

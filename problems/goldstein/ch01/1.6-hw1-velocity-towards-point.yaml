@@ -1,13 +1,16 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.6", page: 48}
 title: "Homework 1 version: velocity always directed towards a moving point f(t) of the x axis is nonholonomic"
+note: >-
+  Dimensions: the integrating factor I (Ifac) is taken as a pure number, so F has L^2 and dF/dy (Fy) is a length.
+dimensions: true
 symbols:
-  x: real
-  y: real
-  f: {function: [t]}
-  vx: real
-  vy: real
-  Ifac: nonzero
-  Fy: real
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  f: {function: [t], dimension: L}
+  vx: {real: true, dimension: "L/T"}
+  vy: {real: true, dimension: "L/T"}
+  Ifac: {nonzero: true, dimension: 1}
+  Fy: {real: true, dimension: L}
 claims:
   - id: direction-ratio
     kind: identity

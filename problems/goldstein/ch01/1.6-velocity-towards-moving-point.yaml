@@ -1,12 +1,13 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.6", page: 14}
 title: Velocity always directed towards a moving point of the x axis
+dimensions: true
 symbols:
-  x: real
-  y: real
-  k: nonzero
-  f: {function: [t]}
-  vx: real
-  vy: real
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  k: {nonzero: true, dimension: "1/T"}
+  f: {function: [t], dimension: L}
+  vx: {real: true, dimension: "L/T"}
+  vy: {real: true, dimension: "L/T"}
 claims:
   - id: direction
     kind: identity

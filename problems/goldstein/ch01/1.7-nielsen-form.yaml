@@ -1,16 +1,22 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.7", page: 15}
 title: Nielsen's form of the Lagrange equations
+note: >-
+  Dimensions: q is a generic generalized coordinate, taken as a length, so the generalized force Q is a force.
+  In the stand-in K = sum_k G_k(q) P_k(t) q_dot^k for the kinetic energy T each term is an energy: the P_k are
+  pure numbers and G_k carries the dimension M L^2/T^2 (T/L)^k.
+dimensions: true
 symbols:
-  T: {function: [q, q_dot, t]}
-  G0: {function: [q]}
-  G1: {function: [q]}
-  G2: {function: [q]}
-  G3: {function: [q]}
-  P0: {function: [t]}
-  P1: {function: [t]}
-  P2: {function: [t]}
-  P3: {function: [t]}
-  Q: real
+  T: {function: [q, q_dot, t], dimension: "M*L**2/T**2"}
+  G0: {function: [q], dimension: "M*L**2/T**2"}
+  G1: {function: [q], dimension: "M*L/T"}
+  G2: {function: [q], dimension: M}
+  G3: {function: [q], dimension: "M*T/L"}
+  P0: {function: [t], dimension: 1}
+  P1: {function: [t], dimension: 1}
+  P2: {function: [t], dimension: 1}
+  P3: {function: [t], dimension: 1}
+  Q: {real: true, dimension: "M*L/T**2"}
+  q: {real: true, dimension: L}
 coordinates: [q]
 claims:
   - id: nielsen-equals-lagrange

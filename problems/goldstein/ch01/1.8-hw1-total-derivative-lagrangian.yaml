@@ -1,8 +1,14 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.8", page: 49}
 title: "Homework 1 version: L' = L + dF(q, t)/dt satisfies Lagrange's equations"
+note: >-
+  Dimensions: q1, q2 are generic generalized coordinates, taken as lengths; L is an energy, so F, whose time
+  derivative is added to L, is an energy times a time.
+dimensions: true
 symbols:
-  L: {function: [q1, q2, q1_dot, q2_dot, t]}
-  F: {function: [q1, q2, t]}
+  L: {function: [q1, q2, q1_dot, q2_dot, t], dimension: "M*L**2/T**2"}
+  F: {function: [q1, q2, t], dimension: "M*L**2/T"}
+  q1: {real: true, dimension: L}
+  q2: {real: true, dimension: L}
 coordinates: [q1, q2]
 claims:
   - id: l-prime-same-equations

@@ -1,15 +1,22 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.8", page: 17}
 title: L' = L + dF(q, t)/dt satisfies Lagrange's equations
+note: >-
+  Dimensions: q1, q2 are generic generalized coordinates, taken as lengths; L is an energy, so F, whose time
+  derivative is added to L, is an energy times a time. In the stand-in L = G0 P0 + G1 P1 q1_dot + G2 P2 q2_dot^2
+  + G3 P3 q1_dot q2_dot the P_k are pure numbers and each G_k makes its term an energy.
+dimensions: true
 symbols:
-  F: {function: [q1, q2, t]}
-  G0: {function: [q1, q2]}
-  G1: {function: [q1, q2]}
-  G2: {function: [q1, q2]}
-  G3: {function: [q1, q2]}
-  P0: {function: [t]}
-  P1: {function: [t]}
-  P2: {function: [t]}
-  P3: {function: [t]}
+  F: {function: [q1, q2, t], dimension: "M*L**2/T"}
+  G0: {function: [q1, q2], dimension: "M*L**2/T**2"}
+  G1: {function: [q1, q2], dimension: "M*L/T"}
+  G2: {function: [q1, q2], dimension: M}
+  G3: {function: [q1, q2], dimension: M}
+  P0: {function: [t], dimension: 1}
+  P1: {function: [t], dimension: 1}
+  P2: {function: [t], dimension: 1}
+  P3: {function: [t], dimension: 1}
+  q1: {real: true, dimension: L}
+  q2: {real: true, dimension: L}
 coordinates: [q1, q2]
 claims:
   - id: same-equations

@@ -1,14 +1,21 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.9", page: 18}
 title: A gauge transformation of the potentials adds a total time derivative to the Lagrangian
+note: >-
+  Dimensions: Gaussian units, as the text's (q/c) A . v: phi and A are both an energy per charge, and psi,
+  with A -> A + grad(psi), an energy per charge times a length.
+dimensions: true
 symbols:
-  m: positive
-  q: nonzero
-  c: positive
-  phi: {function: [x, y, z, t]}
-  Ax: {function: [x, y, z, t]}
-  Ay: {function: [x, y, z, t]}
-  Az: {function: [x, y, z, t]}
-  psi: {function: [x, y, z, t]}
+  m: {positive: true, dimension: M}
+  q: {nonzero: true, dimension: Q}
+  c: {positive: true, dimension: "L/T"}
+  phi: {function: [x, y, z, t], dimension: "M*L**2/(T**2*Q)"}
+  Ax: {function: [x, y, z, t], dimension: "M*L**2/(T**2*Q)"}
+  Ay: {function: [x, y, z, t], dimension: "M*L**2/(T**2*Q)"}
+  Az: {function: [x, y, z, t], dimension: "M*L**2/(T**2*Q)"}
+  psi: {function: [x, y, z, t], dimension: "M*L**3/(T**2*Q)"}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  z: {real: true, dimension: L}
 coordinates: [x, y, z]
 claims:
   - id: lagrangian-gives-lorentz-force

@@ -1,8 +1,12 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "notes 1.1", page: 1}
 title: "Chapter notes 1.1: mechanics of a single particle"
+dimensions: true
 symbols:
-  m: positive
-  V: {function: [x, y, z]}
+  m: {positive: true, dimension: M}
+  V: {function: [x, y, z], dimension: "M*L**2/T**2"}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  z: {real: true, dimension: L}
 coordinates: [x, y, z]
 claims:
   - id: force-constant-mass

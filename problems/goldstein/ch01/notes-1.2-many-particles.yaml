@@ -1,25 +1,32 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "notes 1.2", page: 3}
 title: "Chapter notes 1.2: mechanics of a system of particles"
+dimensions: true
 symbols:
-  m1: positive
-  m2: positive
-  F1x: real
-  F1y: real
-  F1z: real
-  F2x: real
-  F2y: real
-  F2z: real
-  a1: real
-  a2: real
-  a3: real
-  c1: real
-  c2: real
-  c3: real
-  lam: real
-  rho: positive
-  V1: {function: [x1, y1, z1]}
-  V2: {function: [x2, y2, z2]}
-  V12: {function: [rho]}
+  m1: {positive: true, dimension: M}
+  m2: {positive: true, dimension: M}
+  F1x: {real: true, dimension: "M*L/T**2"}
+  F1y: {real: true, dimension: "M*L/T**2"}
+  F1z: {real: true, dimension: "M*L/T**2"}
+  F2x: {real: true, dimension: "M*L/T**2"}
+  F2y: {real: true, dimension: "M*L/T**2"}
+  F2z: {real: true, dimension: "M*L/T**2"}
+  a1: {real: true, dimension: "M*L/T**2"}
+  a2: {real: true, dimension: "M*L/T**2"}
+  a3: {real: true, dimension: "M*L/T**2"}
+  c1: {real: true, dimension: L}
+  c2: {real: true, dimension: L}
+  c3: {real: true, dimension: L}
+  lam: {real: true, dimension: "M/T**2"}
+  rho: {positive: true, dimension: L}
+  V1: {function: [x1, y1, z1], dimension: "M*L**2/T**2"}
+  V2: {function: [x2, y2, z2], dimension: "M*L**2/T**2"}
+  V12: {function: [rho], dimension: "M*L**2/T**2"}
+  x1: {real: true, dimension: L}
+  y1: {real: true, dimension: L}
+  z1: {real: true, dimension: L}
+  x2: {real: true, dimension: L}
+  y2: {real: true, dimension: L}
+  z2: {real: true, dimension: L}
 coordinates: [x1, y1, z1, x2, y2, z2]
 claims:
   - id: total-momentum

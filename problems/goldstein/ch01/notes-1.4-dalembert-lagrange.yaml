@@ -1,10 +1,13 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "notes 1.4", page: 5}
 title: "Chapter notes 1.4: D'Alembert's principle and Lagrange's equations"
+dimensions: true
 symbols:
-  m: positive
-  omega: real
-  r: positive
-  V: {function: [r, theta, phi]}
+  m: {positive: true, dimension: M}
+  omega: {real: true, dimension: "1/T"}
+  r: {positive: true, dimension: L}
+  V: {function: [r, theta, phi], dimension: "M*L**2/T**2"}
+  theta: {real: true, dimension: 1}
+  phi: {real: true, dimension: 1}
 coordinates: [r, theta, phi]
 claims:
   - id: dalembert-to-lagrange-spherical

@@ -1,19 +1,25 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "notes 1.5", page: 6}
 title: "Chapter notes 1.5: velocity-dependent potentials and the dissipation function"
+dimensions: true
 symbols:
-  m: positive
-  q: nonzero
-  kx: positive
-  ky: positive
-  kz: positive
-  Fx: real
-  Fy: real
-  phi: {function: [x, y, z, t]}
-  Ax: {function: [x, y, z, t]}
-  Ay: {function: [x, y, z, t]}
-  Az: {function: [x, y, z, t]}
-  V: {function: [x, y, z]}
-  W: {function: [r, theta]}
+  m: {positive: true, dimension: M}
+  q: {nonzero: true, dimension: Q}
+  kx: {positive: true, dimension: "M/T"}
+  ky: {positive: true, dimension: "M/T"}
+  kz: {positive: true, dimension: "M/T"}
+  Fx: {real: true, dimension: "M*L/T**2"}
+  Fy: {real: true, dimension: "M*L/T**2"}
+  phi: {function: [x, y, z, t], dimension: "M*L**2/(T**2*Q)"}
+  Ax: {function: [x, y, z, t], dimension: "M*L/(T*Q)"}
+  Ay: {function: [x, y, z, t], dimension: "M*L/(T*Q)"}
+  Az: {function: [x, y, z, t], dimension: "M*L/(T*Q)"}
+  V: {function: [x, y, z], dimension: "M*L**2/T**2"}
+  W: {function: [r, theta], dimension: "M*L**2/T**2"}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  z: {real: true, dimension: L}
+  r: {real: true, dimension: L}
+  theta: {real: true, dimension: 1}
 coordinates: [x, y, z, r, theta]
 claims:
   - id: lorentz-force-equation

@@ -2,19 +2,23 @@ source: {document: goldstein-solutions, chapter: 8, problem: "8.19", page: 119}
 title: Pendulum whose point of suspension slides on the parabola z = a x^2
 # Page: the OCR marks pages 106 and 133 only; counting the page breaks between them (the lines that
 # open with a space) puts the start of Homework 9 on page 119.
+note: >-
+  Dimensions: a is the parabola's coefficient in z = a x^2, an inverse length. The generic 2x2 entries b11..b22 of
+  inverse-2x2 stand for those of T = ((m(1 + 4a^2x^2), ml J), (ml J, ml^2)), the mass matrix inverted next.
+dimensions: true
 symbols:
-  m: positive
-  l: {positive: true, range: [0.5, 3]}
-  g: positive
-  a: {real: true, range: [-2, 2]}
-  x: {real: true, range: [-2, 2]}
-  theta: real
-  p_x: real
-  p_theta: real
-  b11: real
-  b12: real
-  b21: real
-  b22: real
+  m: {positive: true, dimension: M}
+  l: {positive: true, range: [0.5, 3], dimension: L}
+  g: {positive: true, dimension: "L/T**2"}
+  a: {real: true, range: [-2, 2], dimension: "1/L"}
+  x: {real: true, range: [-2, 2], dimension: L}
+  theta: {real: true, dimension: 1}
+  p_x: {real: true, dimension: "M*L/T"}
+  p_theta: {real: true, dimension: "M*L**2/T"}
+  b11: {real: true, dimension: M}
+  b12: {real: true, dimension: "M*L"}
+  b21: {real: true, dimension: "M*L"}
+  b22: {real: true, dimension: "M*L**2"}
 coordinates: [x, theta]
 canonical: {q: [x, theta], p: [p_x, p_theta]}
 claims:

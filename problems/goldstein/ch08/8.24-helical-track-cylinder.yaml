@@ -2,17 +2,20 @@ source: {document: goldstein-solutions, chapter: 8, problem: "8.24", page: 123}
 title: Particle sliding down a helical track on a freely rotating cylinder
 # Page: the OCR marks pages 106 and 133 only; counting the page breaks between them (the lines that
 # open with a space) puts the start of 8.24 on page 123.
+dimensions: true
 symbols:
-  m: positive
-  g: positive
-  a: positive
-  c: nonzero
-  I: positive
-  M: positive
-  rho: positive
-  hc: positive
-  p_theta: real
-  p_phi: real
+  m: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  a: {positive: true, dimension: L}
+  c: {nonzero: true, dimension: L}
+  I: {positive: true, dimension: "M*L**2"}
+  M: {positive: true, dimension: M}
+  rho: {positive: true, dimension: "M/L**3"}
+  hc: {positive: true, dimension: L}
+  theta: {real: true, dimension: 1}
+  phi: {real: true, dimension: 1}
+  p_theta: {real: true, dimension: "M*L**2/T"}
+  p_phi: {real: true, dimension: "M*L**2/T"}
 coordinates: [theta, phi]
 canonical: {q: [theta, phi], p: [p_theta, p_phi]}
 claims:

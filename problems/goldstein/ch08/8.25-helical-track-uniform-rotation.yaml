@@ -2,14 +2,17 @@ source: {document: goldstein-solutions, chapter: 8, problem: "8.25", page: 125}
 title: Particle on the helical track of a cylinder turning uniformly, in the lab and in the cylinder's frame
 # Page: the OCR marks pages 106 and 133 only; counting the page breaks between them (the lines that
 # open with a space) puts the start of 8.25 on page 125.
+dimensions: true
 symbols:
-  m: positive
-  g: positive
-  a: positive
-  c: nonzero
-  omega: real
-  p_psi: real
-  p_theta: real
+  m: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  a: {positive: true, dimension: L}
+  c: {nonzero: true, dimension: L}
+  omega: {real: true, dimension: "1/T"}
+  psi: {real: true, dimension: 1}
+  theta: {real: true, dimension: 1}
+  p_psi: {real: true, dimension: "M*L**2/T"}
+  p_theta: {real: true, dimension: "M*L**2/T"}
 coordinates: [psi, theta]
 canonical: {q: [psi, theta], p: [p_psi, p_theta]}
 claims:

@@ -1,15 +1,19 @@
 source: {document: goldstein-solutions, chapter: 9, problem: "9.16", page: 133}
 title: Poisson brackets of the Euler-angle rates of a symmetric body
+note: >-
+  Dimensions: f is "any arbitrary function of the Euler angles" (which are pure numbers), with no physical quantity
+  named; it is declared a pure number.
+dimensions: true
 symbols:
-  theta: {real: true, range: [0.2, 2.9]}
-  phi: real
-  psi: real
-  p_theta: real
-  p_phi: real
-  p_psi: real
-  I1: positive
-  I3: positive
-  f: {function: [theta, phi, psi]}
+  theta: {real: true, range: [0.2, 2.9], dimension: 1}
+  phi: {real: true, dimension: 1}
+  psi: {real: true, dimension: 1}
+  p_theta: {real: true, dimension: "M*L**2/T"}
+  p_phi: {real: true, dimension: "M*L**2/T"}
+  p_psi: {real: true, dimension: "M*L**2/T"}
+  I1: {positive: true, dimension: "M*L**2"}
+  I3: {positive: true, dimension: "M*L**2"}
+  f: {function: [theta, phi, psi], dimension: 1}
 coordinates: [theta, phi, psi]
 canonical: {q: [theta, phi, psi], p: [p_theta, p_phi, p_psi]}
 claims:

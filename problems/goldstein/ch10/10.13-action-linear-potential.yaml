@@ -1,11 +1,12 @@
 source: {document: goldstein-solutions, chapter: 10, problem: "10.13", page: 144}
 title: Action variable and period of the motion in the potential V = F|x|
+dimensions: true
 symbols:
-  q: real
-  p: real
-  m: positive
-  F: positive
-  E: positive
+  q: {real: true, dimension: L}
+  p: {real: true, dimension: "M*L/T"}
+  m: {positive: true, dimension: M}
+  F: {positive: true, dimension: "M*L/T**2"}
+  E: {positive: true, dimension: "M*L**2/T**2"}
 coordinates: [q]
 canonical: {q: [q], p: [p]}
 claims:

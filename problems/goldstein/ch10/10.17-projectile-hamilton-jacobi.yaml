@@ -1,18 +1,19 @@
 source: {document: goldstein-solutions, chapter: 10, problem: "10.17", page: 139}
 title: The projectile in a vertical plane by the Hamilton-Jacobi method
+dimensions: true
 symbols:
-  x: real
-  y: {real: true, range: [-1, 1]}
-  p_x: real
-  p_y: real
-  m: {positive: true, range: [0.5, 2]}
-  g: {positive: true, range: [0.5, 2]}
-  alpha: {positive: true, range: [2, 10]}
-  alpha_x: {real: true, range: [-1, 1]}
-  beta: real
-  beta_x: real
-  v0: positive
-  th: {real: true, range: [0.1, 1.5]}
+  x: {real: true, dimension: L}
+  y: {real: true, range: [-1, 1], dimension: L}
+  p_x: {real: true, dimension: "M*L/T"}
+  p_y: {real: true, dimension: "M*L/T"}
+  m: {positive: true, range: [0.5, 2], dimension: M}
+  g: {positive: true, range: [0.5, 2], dimension: "L/T**2"}
+  alpha: {positive: true, range: [2, 10], dimension: "M*L**2/T**2"}
+  alpha_x: {real: true, range: [-1, 1], dimension: "M*L/T"}
+  beta: {real: true, dimension: T}
+  beta_x: {real: true, dimension: L}
+  v0: {positive: true, dimension: "L/T"}
+  th: {real: true, range: [0.1, 1.5], dimension: 1}
 coordinates: [x, y]
 canonical: {q: [x, y], p: [p_x, p_y]}
 claims:

@@ -1,26 +1,27 @@
 source: {document: goldstein-solutions, chapter: 10, problem: "10.26", page: 142}
 title: The heavy symmetric top by the Hamilton-Jacobi method, reduced to quadrature
+dimensions: true
 symbols:
-  theta: {real: true, range: [0.2, 2.9]}
-  phi: real
-  psi: real
-  p_theta: real
-  p_phi: real
-  p_psi: real
-  I1: positive
-  I3: positive
-  M: positive
-  g: positive
-  h: positive
-  l: positive
-  E: real
-  alpha_phi: real
-  alpha_psi: real
-  a: real
-  b: real
-  alpha: real
-  beta: real
-  Wth: {function: [theta, E]}
+  theta: {real: true, range: [0.2, 2.9], dimension: 1}
+  phi: {real: true, dimension: 1}
+  psi: {real: true, dimension: 1}
+  p_theta: {real: true, dimension: "M*L**2/T"}
+  p_phi: {real: true, dimension: "M*L**2/T"}
+  p_psi: {real: true, dimension: "M*L**2/T"}
+  I1: {positive: true, dimension: "M*L**2"}
+  I3: {positive: true, dimension: "M*L**2"}
+  M: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  h: {positive: true, dimension: L}
+  l: {positive: true, dimension: L}
+  E: {real: true, dimension: "M*L**2/T**2"}
+  alpha_phi: {real: true, dimension: "M*L**2/T"}
+  alpha_psi: {real: true, dimension: "M*L**2/T"}
+  a: {real: true, dimension: "1/T"}
+  b: {real: true, dimension: "1/T"}
+  alpha: {real: true, dimension: "1/T**2"}
+  beta: {real: true, dimension: "1/T**2"}
+  Wth: {function: [theta, E], dimension: "M*L**2/T"}
 coordinates: [theta, phi, psi]
 canonical: {q: [theta, phi, psi], p: [p_theta, p_phi, p_psi]}
 claims:

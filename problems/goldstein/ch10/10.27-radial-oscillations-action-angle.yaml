@@ -1,19 +1,20 @@
 source: {document: goldstein-solutions, chapter: 10, problem: "10.27", page: 145}
 title: Small radial oscillations about circular motion in action-angle variables
+dimensions: true
 symbols:
-  r: {positive: true, range: [0.5, 3]}
-  th: real
-  p_r: real
-  p_th: real
-  m: positive
-  k: positive
-  eps: positive
-  E: real
-  U0: real
-  lam: real
-  J: positive
-  w: real
-  V: {function: [r]}
+  r: {positive: true, range: [0.5, 3], dimension: L}
+  th: {real: true, dimension: 1}
+  p_r: {real: true, dimension: "M*L/T"}
+  p_th: {real: true, dimension: "M*L**2/T"}
+  m: {positive: true, dimension: M}
+  k: {positive: true, dimension: "M/T**2"}
+  eps: {positive: true, dimension: "M*L**2/T**2"}
+  E: {real: true, dimension: "M*L**2/T**2"}
+  U0: {real: true, dimension: "M*L**2/T**2"}
+  lam: {real: true, dimension: L}
+  J: {positive: true, dimension: "M*L**2/T"}
+  w: {real: true, dimension: 1}
+  V: {function: [r], dimension: "M*L**2/T**2"}
 coordinates: [r, th]
 canonical: {q: [r, th], p: [p_r, p_th]}
 claims:

@@ -1,23 +1,24 @@
 source: {document: goldstein-solutions, chapter: 10, problem: "10.7", page: 137}
 title: Hamilton-Jacobi equation in ellipsoidal coordinates; the two fixed gravitating centres
+dimensions: true
 symbols:
-  u: {real: true, range: [0.2, 2.9]}
-  v: {positive: true, range: [0.2, 2.0]}
-  phi: real
-  p_u: real
-  p_v: real
-  p_phi: real
-  m: positive
-  a: positive
-  G: positive
-  M1: positive
-  M2: positive
-  E: real
-  A: real
-  alpha_phi: real
-  V: {function: [u, v, phi]}
-  Wu: {function: [u]}
-  Wv: {function: [v]}
+  u: {real: true, range: [0.2, 2.9], dimension: 1}
+  v: {positive: true, range: [0.2, 2.0], dimension: 1}
+  phi: {real: true, dimension: 1}
+  p_u: {real: true, dimension: "M*L**2/T"}
+  p_v: {real: true, dimension: "M*L**2/T"}
+  p_phi: {real: true, dimension: "M*L**2/T"}
+  m: {positive: true, dimension: M}
+  a: {positive: true, dimension: L}
+  G: {positive: true, dimension: "L**3/(M*T**2)"}
+  M1: {positive: true, dimension: M}
+  M2: {positive: true, dimension: M}
+  E: {real: true, dimension: "M*L**2/T**2"}
+  A: {real: true, dimension: "M*L**2/T**2"}
+  alpha_phi: {real: true, dimension: "M*L**2/T"}
+  V: {function: [u, v, phi], dimension: "M*L**2/T**2"}
+  Wu: {function: [u], dimension: "M*L**2/T"}
+  Wv: {function: [v], dimension: "M*L**2/T"}
 coordinates: [u, v, phi]
 canonical: {q: [u, v, phi], p: [p_u, p_v, p_phi]}
 claims:

@@ -1,17 +1,18 @@
 source: {document: goldstein-solutions, chapter: 10, problem: "Homework 12: particle bouncing in a cylinder", page: 147}
 title: Frequencies of a particle bouncing on the inner edge of a cylinder, by action-angle variables
+dimensions: true
 symbols:
-  z: {positive: true, range: [0.1, 3]}
-  th: real
-  p_z: real
-  p_th: real
-  m: positive
-  g: positive
-  R: positive
-  h: positive
-  Ez: positive
-  Jz: positive
-  Jth: positive
+  z: {positive: true, range: [0.1, 3], dimension: L}
+  th: {real: true, dimension: 1}
+  p_z: {real: true, dimension: "M*L/T"}
+  p_th: {real: true, dimension: "M*L**2/T"}
+  m: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  R: {positive: true, dimension: L}
+  h: {positive: true, dimension: L}
+  Ez: {positive: true, dimension: "M*L**2/T**2"}
+  Jz: {positive: true, dimension: "M*L**2/T"}
+  Jth: {positive: true, dimension: "M*L**2/T"}
 coordinates: [z, th]
 canonical: {q: [z, th], p: [p_z, p_th]}
 claims:
