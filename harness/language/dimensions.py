@@ -362,7 +362,7 @@ def check_claim(claim) -> dict | None:
         own = {s for s in view.names.values() if isinstance(s, sp.Basic)}
         later = []
         for label, value in _expressions(view.fields):
-            if own & value.free_symbols:
+            if own & _free_symbols(value):
                 later.append((label, value))
             else:
                 _consistent(d, label, value)
@@ -380,7 +380,17 @@ def check_claim(claim) -> dict | None:
 
 
 def _consistent(d, label, value):
-    """Each entry of value consistent in itself (the entries of a matrix may differ: a mass matrix's do)."""
+    """Each entry of value consistent in itself (the entries of a matrix may differ: a mass matrix's do);
+    an equation (lhs, rhs) also has two sides that agree."""
+    if isinstance(value, tuple):
+        lhs, rhs = value
+        _consistent(d, f"{label} (lhs)", lhs)
+        _consistent(d, f"{label} (rhs)", rhs)
+        try:
+            d.agree("the two sides", lhs, rhs)
+        except DimensionError as exc:
+            raise DimensionError(f"{label}: {exc}") from None
+        return
     entries = list(_entries([value]))
     for index, entry in enumerate(entries):
         where = f"{label}, entry {index + 1}" if len(entries) > 1 else label
@@ -415,6 +425,10 @@ def _as_written(claim, d):
         return claim
 
 
+def _free_symbols(value):
+    return set().union(*(side.free_symbols for side in value)) if isinstance(value, tuple) else value.free_symbols
+
+
 def _expressions(value, label=""):
     """(label, expression) of every expression in a claim's parsed fields: lists and maps give their items."""
     if isinstance(value, dict):
@@ -423,5 +437,5 @@ def _expressions(value, label=""):
     elif isinstance(value, list):
         for i, item in enumerate(value):
             yield from _expressions(item, f"{label}[{i + 1}]")
-    elif isinstance(value, (sp.Basic, sp.MatrixBase)):
-        yield label, value
+    elif isinstance(value, (sp.Basic, sp.MatrixBase)) or (isinstance(value, tuple) and len(value) == 2):
+        yield label, value  # an expression, a matrix, or an equation (lhs, rhs)

@@ -198,10 +198,10 @@ claims:
     test: {verdict: refuted, dimensions: "lagrangian: the terms of a sum"}
   - id: equations-of-motion-force
     kind: equations-of-motion
-    text: "a generalized force k x': not a force (true as algebra)"
+    text: "a generalized force k x': not a force"
     lagrangian: "m*x_dot**2/2"
     forces: {x: "-k*x_dot"}
-    equations: ["m*x_ddot + k*x_dot = 0"]
+    equations: ["m*x_ddot + k*x = 0"]
     test: {verdict: refuted, dimensions: "forces.x (an energy per x)"}
   - id: equations-of-motion-multiplier
     kind: equations-of-motion
@@ -259,3 +259,11 @@ claims:
     expect: false
     erratum: a test of entry-by-entry dimensions
     test: {verdict: refuted, dimensions: "lhs = rhs, entry 1: x has L, p has M L/T"}
+  - id: equations-of-motion-equation-of-two-dimensions
+    kind: equations-of-motion
+    text: "m x'' = -k, a force equal to a spring constant (printed so)"
+    lagrangian: "m*x_dot**2/2 - k*x**2/2"
+    equations: ["m*x_ddot = -k"]
+    expect: false
+    erratum: "m x'' = -k x"
+    test: {verdict: refuted, dimensions: "equations[1]: the two sides: m*x_ddot has M L/T^2, -k has M/T^2"}

@@ -1,8 +1,12 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.1", page: 47}
 title: "Homework 1 version: rate of change of the kinetic energy, dT/dt = F.v and d(mT)/dt = F.p"
+dimensions: true
 symbols:
-  m: positive
-  mt: {positive: true}
+  m: {positive: true, dimension: M}
+  mt: {positive: true, dimension: M}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  z: {real: true, dimension: L}
 coordinates: [x, y, z, mt]
 claims:
   - id: dt-dt-constant-mass

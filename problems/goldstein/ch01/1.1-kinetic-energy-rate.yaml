@@ -1,8 +1,12 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.1", page: 8}
 title: Rate of change of the kinetic energy, for constant and for time-dependent mass
+dimensions: true
 symbols:
-  m: positive
-  mu: {function: [t]}
+  m: {positive: true, dimension: M}
+  mu: {function: [t], dimension: M}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  z: {real: true, dimension: L}
 coordinates: [x, y, z]
 claims:
   - id: constant-mass

@@ -1,13 +1,19 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.10", page: 18}
 title: Lagrange's equations are invariant under a point transformation q = q(s, t)
+note: >-
+  The text's coordinates q and s are generic; for the dimension check q = g(s, t) is taken to be a length and
+  s a pure number (an angle), so that L (an energy) fixes the coefficients: P0 an energy, P1 a force, P2 a
+  momentum, P3 a spring constant, P4 a mass per time, P5 a mass.
+dimensions: true
 symbols:
-  g: {function: [s, t]}
-  P0: {function: [t]}
-  P1: {function: [t]}
-  P2: {function: [t]}
-  P3: {function: [t]}
-  P4: {function: [t]}
-  P5: {function: [t]}
+  g: {function: [s, t], dimension: L}
+  P0: {function: [t], dimension: "M*L**2/T**2"}
+  P1: {function: [t], dimension: "M*L/T**2"}
+  P2: {function: [t], dimension: "M*L/T"}
+  P3: {function: [t], dimension: "M/T**2"}
+  P4: {function: [t], dimension: "M/T"}
+  P5: {function: [t], dimension: M}
+  s: {real: true, dimension: 1}
 coordinates: [s]
 claims:
   - id: ds-dot

@@ -1,9 +1,11 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.11", page: 21}
 title: Uniform disk rolling without slipping, pushed by a horizontal force in its plane
+dimensions: true
 symbols:
-  m: positive
-  r: positive
-  Q: real
+  m: {positive: true, dimension: M}
+  r: {positive: true, dimension: L}
+  Q: {real: true, dimension: "M*L/T**2"}
+  x: {real: true, dimension: L}
 coordinates: [x]
 claims:
   - id: kinetic-energy

@@ -1,11 +1,12 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.12", page: 22}
 title: Escape velocity of the Earth
+dimensions: true
 symbols:
-  G: positive
-  M: positive
-  r: positive
-  m: positive
-  v: positive
+  G: {positive: true, dimension: "L**3/(M*T**2)"}
+  M: {positive: true, dimension: M}
+  r: {positive: true, dimension: L}
+  m: {positive: true, dimension: M}
+  v: {positive: true, dimension: "L/T"}
 claims:
   - id: energy-balance
     kind: identity

@@ -1,11 +1,15 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.14", page: 50}
 title: "Homework 1 version: kinetic energy of a dumbbell whose center moves on a circle"
+dimensions: true
 symbols:
-  m: positive
-  l: positive
-  a: positive
-  M: positive
-  v: real
+  m: {positive: true, dimension: M}
+  l: {positive: true, dimension: L}
+  a: {positive: true, dimension: L}
+  M: {positive: true, dimension: M}
+  v: {real: true, dimension: "L/T"}
+  psi: {real: true, dimension: 1}
+  theta: {real: true, dimension: 1}
+  phi: {real: true, dimension: 1}
 coordinates: [psi, theta, phi]
 claims:
   - id: t1-center-of-mass

@@ -1,9 +1,13 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.14", page: 24}
 title: Dumbbell whose centre moves on a circle of radius a
+dimensions: true
 symbols:
-  m: positive
-  l: positive
-  a: positive
+  m: {positive: true, dimension: M}
+  l: {positive: true, dimension: L}
+  a: {positive: true, dimension: L}
+  psi: {real: true, dimension: 1}
+  theta: {real: true, dimension: 1}
+  phi: {real: true, dimension: 1}
 coordinates: [psi, theta, phi]
 claims:
   - id: kinetic-energy-first-principles
@@ -34,11 +38,30 @@ claims:
     kind: identity
     text: >-
       x = (l/2) sin theta cos phi, y = (l/2) sin theta sin phi, z = (l/2) cos theta;
-      x' = (l/2)(cos phi cos theta theta' - sin theta sin phi phi'), y' = (l/2)(sin phi cos theta theta' + sin theta cos phi phi'),
+      x' = (l/2)(cos phi cos theta theta' - sin theta sin phi phi'), y' = (1/2)(sin phi cos theta theta' + sin theta cos phi phi'),
       z' = -(l/2) sin theta theta'
     note: >-
-      The OCR shows y' = 12(...), i.e. a factor 1/2 where l/2 is expected; read as l/2, since the next line
-      squares it as l^2/4 (it may be a dropped l in the source, which does not propagate).
+      Printed "y =12(sinφ cos θθ + sin θ cosφφ)": the prefactor of y' is 1/2, where x' and z' have l/2 (printed
+      "l" over "2"). The homework version (page 50) prints the same 1/2.
+    lhs:
+      - "l/2*(cos(phi)*cos(theta)*theta_dot - sin(theta)*sin(phi)*phi_dot)"
+      - "(sin(phi)*cos(theta)*theta_dot + sin(theta)*cos(phi)*phi_dot)/2"
+      - "-l/2*sin(theta)*theta_dot"
+    rhs:
+      - "Dt(l/2*sin(theta)*cos(phi))"
+      - "Dt(l/2*sin(theta)*sin(phi))"
+      - "Dt(l/2*cos(theta))"
+    expect: false
+    erratum: >-
+      The factor l is missing from y' (it is not even a velocity): with y = (l/2) sin theta sin phi,
+      y' = (l/2)(sin phi cos theta theta' + sin theta cos phi phi'). A typo only: the next line squares y' with
+      the right factor l^2/4.
+  - id: relative-velocity-corrected
+    kind: identity
+    text: >-
+      (corrected) x' = (l/2)(cos phi cos theta theta' - sin theta sin phi phi'), y' = (l/2)(sin phi cos theta theta'
+      + sin theta cos phi phi'), z' = -(l/2) sin theta theta'
+    corrects: relative-velocity
     lhs:
       - "l/2*(cos(phi)*cos(theta)*theta_dot - sin(theta)*sin(phi)*phi_dot)"
       - "l/2*(sin(phi)*cos(theta)*theta_dot + sin(theta)*cos(phi)*phi_dot)"

@@ -1,14 +1,19 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.15", page: 26}
 title: "Generalized potential U = V(r) + sigma . L: forces in Cartesian and spherical coordinates, equations of motion"
+dimensions: true
 symbols:
-  m: positive
-  sx: real
-  sy: real
-  sz: real
-  sig: real
-  r: {positive: true, range: [0.5, 3]}
-  theta: {real: true, range: [0.2, 2.9]}
-  V: {function: [r]}
+  m: {positive: true, dimension: M}
+  sx: {real: true, dimension: "1/T"}
+  sy: {real: true, dimension: "1/T"}
+  sz: {real: true, dimension: "1/T"}
+  sig: {real: true, dimension: "1/T"}
+  r: {positive: true, range: [0.5, 3], dimension: L}
+  theta: {real: true, range: [0.2, 2.9], dimension: 1}
+  V: {function: [r], dimension: "M*L**2/T**2"}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  z: {real: true, dimension: L}
+  phi: {real: true, dimension: 1}
 coordinates: [x, y, z, r, theta, phi]
 claims:
   - id: sigma-dot-l

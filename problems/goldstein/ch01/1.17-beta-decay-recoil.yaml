@@ -1,10 +1,11 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.17", page: 33}
 title: Recoil of a nucleus after beta decay with the electron and neutrino at right angles
+dimensions: true
 symbols:
-  pe: positive
-  pn: positive
-  u: positive
-  M: positive
+  pe: {positive: true, dimension: "M*L/T"}
+  pn: {positive: true, dimension: "M*L/T"}
+  u: {positive: true, dimension: "M*L/T"}
+  M: {positive: true, dimension: M}
 claims:
   - id: recoil-momentum
     kind: value

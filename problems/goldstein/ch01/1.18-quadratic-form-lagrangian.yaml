@@ -1,11 +1,14 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.18", page: 34}
 title: "L' = (m/2)(a x'^2 + 2b x'y' + c y'^2) - (K/2)(a x^2 + 2b xy + c y^2), with b^2 - ac != 0"
+dimensions: true
 symbols:
-  m: positive
-  K: positive
-  a: real
-  b: real
-  c: real
+  m: {positive: true, dimension: M}
+  K: {positive: true, dimension: "M/T**2"}
+  a: {real: true, dimension: 1}
+  b: {real: true, dimension: 1}
+  c: {real: true, dimension: 1}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
 coordinates: [x, y]
 claims:
   - id: x-pieces

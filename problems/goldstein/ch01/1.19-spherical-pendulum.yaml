@@ -1,10 +1,12 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.19", page: 35}
 title: Lagrange equations of the spherical pendulum
+dimensions: true
 symbols:
-  m: positive
-  g: positive
-  l: positive
-  theta: {real: true, range: [0.2, 2.9]}
+  m: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  l: {positive: true, dimension: L}
+  theta: {real: true, range: [0.2, 2.9], dimension: 1}
+  phi: {real: true, dimension: 1}
 coordinates: [theta, phi]
 claims:
   - id: kinetic-energy

@@ -1,18 +1,19 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.2", page: 47}
 title: "Homework 1 version: the distance R of the center of mass, M^2 R^2 = M sum m_i r_i^2 - (1/2) sum m_i m_j r_ij^2"
+dimensions: true
 symbols:
-  m1: positive
-  m2: positive
-  m3: positive
-  x1: real
-  y1: real
-  z1: real
-  x2: real
-  y2: real
-  z2: real
-  x3: real
-  y3: real
-  z3: real
+  m1: {positive: true, dimension: M}
+  m2: {positive: true, dimension: M}
+  m3: {positive: true, dimension: M}
+  x1: {real: true, dimension: L}
+  y1: {real: true, dimension: L}
+  z1: {real: true, dimension: L}
+  x2: {real: true, dimension: L}
+  y2: {real: true, dimension: L}
+  z2: {real: true, dimension: L}
+  x3: {real: true, dimension: L}
+  y3: {real: true, dimension: L}
+  z3: {real: true, dimension: L}
 claims:
   - id: mr-squared
     kind: identity

@@ -1,13 +1,15 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.21", page: 54}
 title: "Homework 1 (Sept 3) version: two masses joined by a string through a hole in a smooth table"
+dimensions: true
 symbols:
-  m1: positive
-  m2: positive
-  g: positive
-  R: positive
-  l: real
-  C: real
-  r: {positive: true, range: [0.2, 5]}
+  m1: {positive: true, dimension: M}
+  m2: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  R: {positive: true, dimension: L}
+  l: {real: true, dimension: "M*L**2/T"}
+  C: {real: true, dimension: "M*L**2/T**2"}
+  r: {positive: true, range: [0.2, 5], dimension: L}
+  theta: {real: true, dimension: 1}
 coordinates: [r, theta]
 claims:
   - id: kinetic-energy-first-principles

@@ -1,13 +1,15 @@
 source: {document: goldstein-solutions, chapter: 1, problem: "1.21", page: 38}
 title: Two masses joined by a string through a hole in a smooth table
+dimensions: true
 symbols:
-  m1: positive
-  m2: positive
-  g: positive
-  l: positive
-  lz: real
-  rdd: real
-  r: {positive: true, range: [0.5, 3]}
+  m1: {positive: true, dimension: M}
+  m2: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  l: {positive: true, dimension: L}
+  lz: {real: true, dimension: "M*L**2/T"}
+  rdd: {real: true, dimension: "L/T**2"}
+  r: {positive: true, range: [0.5, 3], dimension: L}
+  theta: {real: true, dimension: 1}
 coordinates: [r, theta]
 claims:
   - id: kinetic-energy
