@@ -256,9 +256,10 @@ class Dimensions:
         return body * result
 
     def _bind_limits(self, limits):
-        """Bind each variable of an integral to the dimension of its bounds; the product of those."""
+        """Bind each variable of an integral to the dimension of its bounds; the product of those. SymPy
+        lists the innermost first, whose bounds may use the outer variables: those are bound first."""
         product = ONE
-        for limit in limits:
+        for limit in reversed(limits):
             variable, bounds = limit[0], limit[1:]
             d = self.agree(f"the bounds of {variable}", *bounds) if bounds else ANY
             if d is ANY:

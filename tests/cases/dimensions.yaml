@@ -267,3 +267,9 @@ claims:
     expect: false
     erratum: "m x'' = -k x"
     test: {verdict: refuted, dimensions: "equations[1]: the two sides: m*x_ddot has M L/T^2, -k has M/T^2"}
+  - id: nested-integral
+    kind: identity
+    text: the area of a right triangle of legs l, by a double integral (the inner bounds use y)
+    lhs: "integrate(integrate(1, (x, 0, l - y)), (y, 0, l))"
+    rhs: "l**2/2"
+    test: {verdict: proved, dimensions: "lhs = rhs: L^2"}

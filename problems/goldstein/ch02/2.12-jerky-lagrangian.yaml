@@ -1,5 +1,8 @@
 source: {document: goldstein-solutions, chapter: 2, problem: "2.12", page: 59}
 title: "Generalized mechanics: L(q, q', q'', t) gives d2/dt2 dL/dq'' - d/dt dL/dq' + dL/dq = 0; L = -m q q''/2 - k q^2/2"
+note: >-
+  Dimensions: q is taken as a length throughout (the application L = -m q q''/2 - k q^2/2 is Hooke's law), the family
+  parameter alpha is a pure number, so eta = dq/dalpha is a length; u and v of the parts rule are pure numbers.
 # Page: the OCR marks pages 57 and 61 only; counting the page breaks (the lines that open with a space) after
 # the marker of page 57 puts 2.12 at the top of page 59. The integrations by parts (from "The indexes are
 # invisible") are on page 60; the application to L = -m q q''/2 - k q^2/2 is on page 61.
@@ -7,14 +10,16 @@ title: "Generalized mechanics: L(q, q', q'', t) gives d2/dt2 dL/dq'' - d/dt dL/d
 # for dq/dalpha (so delta q = eta dalpha, and the common factor dalpha is left out), L for the Lagrangian
 # evaluated along the path, a generic function of q, q', q'' and t. The OCR lost every overdot: which
 # derivative is meant is read from the surrounding lines (dL/dq, dL/dq', dL/dq'' in this order of terms).
+dimensions: true
 symbols:
-  m: positive
-  k: positive
-  al: real
-  L: {function: [q, q_dot, q_ddot, t]}
-  eta: {function: [t]}
-  u: {function: [t]}
-  v: {function: [t]}
+  m: {positive: true, dimension: M}
+  k: {positive: true, dimension: "M/T**2"}
+  al: {real: true, dimension: 1}
+  L: {function: [q, q_dot, q_ddot, t], dimension: "M*L**2/T**2"}
+  eta: {function: [t], dimension: L}
+  u: {function: [t], dimension: 1}
+  v: {function: [t], dimension: 1}
+  q: {real: true, dimension: L}
 coordinates: [q]
 claims:
   - id: variation-chain-rule

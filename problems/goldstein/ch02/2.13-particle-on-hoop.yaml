@@ -2,12 +2,15 @@ source: {document: goldstein-solutions, chapter: 2, problem: "2.13", page: 62}
 title: "Heavy particle sliding off the top of a vertical hoop, by Lagrange multipliers: it leaves at cos theta0 = 2/3"
 # Pages: the problem opens on page 62 (Lagrangian, the r equation); the theta equation and the constrained
 # equations are on page 63; theta'^2, lambda(theta), theta0 and the heights on page 64.
+dimensions: true
 symbols:
-  m: positive
-  g: positive
-  a: positive
-  R: positive
-  lam: real
+  m: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  a: {positive: true, dimension: L}
+  R: {positive: true, dimension: L}
+  lam: {real: true, dimension: "M*L/T**2"}
+  r: {real: true, dimension: L}
+  theta: {real: true, dimension: 1}
 coordinates: [r, theta]
 claims:
   - id: lagrangian

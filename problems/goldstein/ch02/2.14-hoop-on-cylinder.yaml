@@ -3,17 +3,20 @@ title: "Hoop rolling off a fixed cylinder, by Lagrange multipliers: it leaves at
 # Pages: the problem opens on page 64; the constraints f1, f2, the Lagrangian and equations (1)-(3) are on page 65;
 # the constraints applied, (4)-(6), theta'' and the trial theta'^2 = A + B cos theta on page 66; A, theta'^2,
 # lambda1, theta0 and the heights on page 67.
+dimensions: true
 symbols:
-  m: positive
-  g: positive
-  r: positive
-  R: positive
-  rho: positive
-  lam1: real
-  lam2: real
-  A: real
-  B: real
-  alpha: real
+  m: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  r: {positive: true, dimension: L}
+  R: {positive: true, dimension: L}
+  rho: {positive: true, dimension: L}
+  lam1: {real: true, dimension: "M*L/T**2"}
+  lam2: {real: true, dimension: "M*L/T**2"}
+  A: {real: true, dimension: "1/T**2"}
+  B: {real: true, dimension: "1/T**2"}
+  alpha: {real: true, dimension: 1}
+  theta: {real: true, dimension: 1}
+  phi: {real: true, dimension: 1}
 coordinates: [rho, theta, phi]
 claims:
   - id: rolling-constraint

@@ -2,13 +2,14 @@ source: {document: goldstein-solutions, chapter: 2, problem: "2.18", page: 68}
 title: Point mass on a hoop rotating about its vertical axis with constant angular speed omega
 # Page: the OCR marks pages 67 and 69; Homework 4 opens at the page break between them (page 68).
 # h simplified, V_eff, the stationary points and omega0 are printed on page 69.
+dimensions: true
 symbols:
-  m: positive
-  a: positive
-  g: positive
-  omega: positive
-  theta: real
-  p_theta: real
+  m: {positive: true, dimension: M}
+  a: {positive: true, dimension: L}
+  g: {positive: true, dimension: "L/T**2"}
+  omega: {positive: true, dimension: "1/T"}
+  theta: {real: true, dimension: 1}
+  p_theta: {real: true, dimension: "M*L**2/T"}
 coordinates: [theta]
 canonical: {q: [theta], p: [p_theta]}
 claims:

@@ -4,11 +4,16 @@ title: Carriage on a rotating beam with two springs; energy and Jacobi integrals
 # r(x, y), l(x, y), E(x, y) and the velocities are printed on page 71, T(r, l), E(r, l), L(x, y) and h(x, y)
 # on page 72, L(r, l) and h(r, l) on page 73.
 # OCR lost every overdot; a dotted letter is written x_dot, r_dot, ... where the product or the line confirms it.
+dimensions: true
 symbols:
-  m: positive
-  k: positive
-  r0: positive
-  omega: positive
+  m: {positive: true, dimension: M}
+  k: {positive: true, dimension: "M/T**2"}
+  r0: {positive: true, dimension: L}
+  omega: {positive: true, dimension: "1/T"}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
+  r: {real: true, dimension: L}
+  l: {real: true, dimension: L}
 coordinates: [x, y, r, l]
 claims:
   - id: inverse-transformation

@@ -2,13 +2,14 @@ source: {document: goldstein-solutions, chapter: 3, problem: "3.13", page: 74}
 title: "Circular orbit through the centre of force: f = -8 l^2 R^2/(m r^5), E = 0, period 2 m pi R^2/l"
 # Pages: the problem opens on page 74; V(r), f(r), T and E are on page 75, the period and x, y on page 76,
 # theta' and x' = -(l/mR) tan(theta) on page 77.
+dimensions: true
 symbols:
-  m: positive
-  l: positive
-  R: positive
-  r: positive
-  u: positive
-  theta: {real: true, range: [-1.5, 1.5]}
+  m: {positive: true, dimension: M}
+  l: {positive: true, dimension: "M*L**2/T"}
+  R: {positive: true, dimension: L}
+  r: {positive: true, dimension: L}
+  u: {positive: true, dimension: "1/L"}
+  theta: {real: true, range: [-1.5, 1.5], dimension: 1}
 coordinates: [theta]
 claims:
   - id: circle-geometry

@@ -2,15 +2,16 @@ source: {document: goldstein-solutions, chapter: 3, problem: "3.14", page: 77}
 title: "Circular and parabolic Kepler orbits of the same l: r_p = r_c/2, v_p = sqrt(2) v_c"
 # The OCR heads the problem "2.14" (Homework 4 lists 3.14). It opens on page 77; r_p = r_c/2 and the speeds are on
 # page 78, the last line v_p = sqrt(2) v_c on page 79.
+dimensions: true
 symbols:
-  m: positive
-  k: positive
-  l: positive
-  r: positive
-  rc: positive
-  rp: positive
-  theta: {real: true, range: [-3, 3]}
-  theta0: real
+  m: {positive: true, dimension: M}
+  k: {positive: true, dimension: "M*L**3/T**2"}
+  l: {positive: true, dimension: "M*L**2/T"}
+  r: {positive: true, dimension: L}
+  rc: {positive: true, dimension: L}
+  rp: {positive: true, dimension: L}
+  theta: {real: true, range: [-3, 3], dimension: 1}
+  theta0: {real: true, dimension: 1}
 coordinates: [theta]
 claims:
   - id: circle-radius

@@ -3,13 +3,14 @@ title: "Planet in a dust cloud, extra force -mCr: circular period, radial oscill
 # The OCR heads the problem "20."; it opens on page 79. l = sqrt(m r0 k + m^2 C r0^4) is on page 79, T, omega_orb, T0 and
 # beta^2 on page 80, T_osc and omega_prec on page 81, f_prec and the second method on page 82.
 # From the line omega_orb = sqrt(k/(m r^3) + C) on, the text writes r for the radius r0 of the circular orbit.
+dimensions: true
 symbols:
-  m: positive
-  k: positive
-  C: positive
-  l: positive
-  r: positive
-  r0: positive
+  m: {positive: true, dimension: M}
+  k: {positive: true, dimension: "M*L**3/T**2"}
+  C: {positive: true, dimension: "1/T**2"}
+  l: {positive: true, dimension: "M*L**2/T"}
+  r: {positive: true, dimension: L}
+  r0: {positive: true, dimension: L}
 claims:
   - id: period-angular-momentum
     kind: identity

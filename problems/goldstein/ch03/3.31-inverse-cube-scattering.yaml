@@ -1,13 +1,14 @@
 source: {document: goldstein-solutions, chapter: 3, problem: "3.31", page: 84}
 title: "Scattering by the repulsive central force f = k r^-3: sigma(Theta) dTheta = (k/2E)(1 - x) dx/(x^2 (2 - x)^2 sin pi x)"
 # Pages: the problem opens on page 84; Theta(s) and s(x) are on page 85, ds/dTheta and sigma on page 86.
+dimensions: true
 symbols:
-  s: positive
-  k: positive
-  E: positive
-  rm: positive
-  r: positive
-  x: {positive: true, range: [0.01, 0.99]}
+  s: {positive: true, dimension: L}
+  k: {positive: true, dimension: "M*L**4/T**2"}
+  E: {positive: true, dimension: "M*L**2/T**2"}
+  rm: {positive: true, dimension: L}
+  r: {positive: true, dimension: L}
+  x: {positive: true, range: [0.01, 0.99], dimension: 1}
 claims:
   - id: potential
     kind: identity

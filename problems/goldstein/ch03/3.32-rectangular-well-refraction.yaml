@@ -1,14 +1,18 @@
 source: {document: goldstein-solutions, chapter: 3, problem: "3.32", page: 86}
 title: "Scattering by the rectangular well as refraction by a sphere: sigma(Theta) and sigma_T = pi a^2"
+note: >-
+  Dimensions: s and a are lengths, n (the relative index) and the angles are pure numbers, and so are the integration
+  variables x = cos(Theta/2) and q = 1 - 2n x + n^2; sigma has the dimension of an area.
 # Pages: the problem opens on page 86; sin(Theta/2) is on page 87, cos(Theta/2) to s^2 on page 88, the rest on 89-90.
+dimensions: true
 symbols:
-  s: {positive: true, range: [0.1, 5]}
-  a: {positive: true, range: [0.2, 5]}
-  n: {positive: true, range: [1.05, 4]}
-  Th: {positive: true, range: [0.05, 3]}
-  x: real
-  q: real
-  sf: {function: [Th]}
+  s: {positive: true, range: [0.1, 5], dimension: L}
+  a: {positive: true, range: [0.2, 5], dimension: L}
+  n: {positive: true, range: [1.05, 4], dimension: 1}
+  Th: {positive: true, range: [0.05, 3], dimension: 1}
+  x: {real: true, dimension: 1}
+  q: {real: true, dimension: 1}
+  sf: {function: [Th], dimension: L}
 claims:
   - id: sin-half-angle
     kind: derivation

@@ -1,12 +1,13 @@
 source: {document: goldstein-solutions, chapter: 3, problem: "3.7a", page: 83}
 title: "Elastic scattering off a target at rest: the recoil angle is Phi = (pi - Theta)/2"
 # The problem opens on page 83 (Homework 5); v_cm = m1 v0/(m1 + m2) and the triangle are on page 84.
+dimensions: true
 symbols:
-  m1: positive
-  m2: positive
-  v: positive
-  v0: positive
-  Theta: {positive: true, range: [0.01, 3.13]}
+  m1: {positive: true, dimension: M}
+  m2: {positive: true, dimension: M}
+  v: {positive: true, dimension: "L/T"}
+  v0: {positive: true, dimension: "L/T"}
+  Theta: {positive: true, range: [0.01, 3.13], dimension: 1}
 claims:
   - id: relative-speed
     kind: identity

@@ -2,9 +2,12 @@ source: {document: goldstein-solutions, chapter: 4, problem: "4.15", page: 96}
 title: Components of the angular velocity along the space axes in terms of the Euler angles
 # Pages: the problem opens on page 96; the components of theta', psi' and phi' are worked out on page 97,
 # omega_y and the summary on page 98.
+dimensions: true
 coordinates: [phi, theta, psi]
 symbols:
-  theta: {real: true, range: [0, 3.1415]}
+  theta: {real: true, range: [0, 3.1415], dimension: 1}
+  phi: {real: true, dimension: 1}
+  psi: {real: true, dimension: 1}
 claims:
   - id: theta-components
     kind: identity

@@ -2,17 +2,18 @@ source: {document: goldstein-solutions, chapter: 4, problem: "4.22", page: 99}
 title: "Coriolis deviation of a horizontally fired projectile: psi = omega cos(theta) t"
 # Page: Homework 7 opens after the page break that follows the marker of page 98, i.e. on page 99; the
 # Coriolis force and the answer are printed on page 100 (after its marker).
+dimensions: true
 symbols:
-  w: positive
-  theta: {real: true, range: [0, 3.14]}
-  v: positive
-  vx: real
-  vy: real
-  vz: real
-  wx: real
-  wy: real
-  wz: real
-  m: positive
+  w: {positive: true, dimension: "1/T"}
+  theta: {real: true, range: [0, 3.14], dimension: 1}
+  v: {positive: true, dimension: "L/T"}
+  vx: {real: true, dimension: "L/T"}
+  vy: {real: true, dimension: "L/T"}
+  vz: {real: true, dimension: "L/T"}
+  wx: {real: true, dimension: "1/T"}
+  wy: {real: true, dimension: "1/T"}
+  wz: {real: true, dimension: "1/T"}
+  m: {positive: true, dimension: M}
 claims:
   - id: omega-components
     kind: identity

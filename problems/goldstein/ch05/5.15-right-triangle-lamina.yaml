@@ -4,9 +4,10 @@ title: "Principal moments of a uniform 45-degree right-triangle lamina about its
 # mass are on page 101, IX and IY at the foot of page 101, IZ on page 102.
 # Geometry (from the text): the long side (hypotenuse) on the x axis, the y axis through the middle, so the
 # vertices are (-a, 0), (a, 0), (0, a); area A = a^2, density sigma = M/A.
+dimensions: true
 symbols:
-  M: positive
-  a: positive
+  M: {positive: true, dimension: M}
+  a: {positive: true, dimension: L}
 claims:
   - id: area
     kind: identity

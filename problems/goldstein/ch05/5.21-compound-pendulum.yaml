@@ -1,13 +1,15 @@
 source: {document: goldstein-solutions, chapter: 5, problem: "5.21", page: 102}
 title: "Compound pendulum: T = 2 pi sqrt((r_g^2 + l^2)/(l g)); equal periods at l1 != l2 mean l1 + l2 = L"
 # Page: the problem opens after the marker of page 102; the two points of suspension are compared on page 103.
+dimensions: true
 symbols:
-  M: positive
-  g: positive
-  l: positive
-  rg: positive
-  l1: positive
-  l2: positive
+  M: {positive: true, dimension: M}
+  g: {positive: true, dimension: "L/T**2"}
+  l: {positive: true, dimension: L}
+  rg: {positive: true, dimension: L}
+  l1: {positive: true, dimension: L}
+  l2: {positive: true, dimension: L}
+  theta: {real: true, dimension: 1}
 coordinates: [theta]
 claims:
   - id: moment-of-inertia

@@ -2,14 +2,15 @@ source: {document: goldstein-solutions, chapter: 5, problem: "5.23", page: 103}
 title: "A car door slams shut under constant acceleration f: T = sqrt(r0^2/(af)) Gamma(1/4)^2/(4 sqrt(pi)), about 3.04 s"
 # Pages: the problem opens at the foot of page 103 (before the marker of page 104); the elliptic integral is on page 104,
 # the singular value and the numbers on page 105 (after the unmarked page break).
+dimensions: true
 symbols:
-  m: positive
-  M: positive
-  r0: positive
-  a: positive
-  f: positive
-  theta: {real: true, range: [0, 1.5707]}
-  W: {function: [theta]}
+  m: {positive: true, dimension: M}
+  M: {positive: true, dimension: M}
+  r0: {positive: true, dimension: L}
+  a: {positive: true, dimension: L}
+  f: {positive: true, dimension: "L/T**2"}
+  theta: {real: true, range: [0, 1.5707], dimension: 1}
+  W: {function: [theta], dimension: "1/T"}
 coordinates: [theta]
 claims:
   - id: force

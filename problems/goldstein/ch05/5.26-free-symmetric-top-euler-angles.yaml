@@ -2,18 +2,21 @@ source: {document: goldstein-solutions, chapter: 5, problem: "5.26", page: 116}
 title: "Euler angles of the torque-free symmetric top precessing uniformly: theta = theta0, psi = -Omega t + psi0, phi = I3 omega3 t/(I1 cos theta) + phi0"
 # Page: counting the page breaks after the marker of page 106 (the lines that open with a space), 5.26 opens
 # on page 116; theta' = A sin(...) onwards is on page 117, the values of A and phi on pages 117-118.
+dimensions: true
 symbols:
-  I1: positive
-  I3: positive
-  w1: real
-  w2: real
-  w3: real
-  A: real
-  Omega: real
-  delta: real
-  psi0: real
-  phi0: real
-  theta: {real: true, range: [0.1, 3.0]}
+  I1: {positive: true, dimension: "M*L**2"}
+  I3: {positive: true, dimension: "M*L**2"}
+  w1: {real: true, dimension: "1/T"}
+  w2: {real: true, dimension: "1/T"}
+  w3: {real: true, dimension: "1/T"}
+  A: {real: true, dimension: "1/T"}
+  Omega: {real: true, dimension: "1/T"}
+  delta: {real: true, dimension: 1}
+  psi0: {real: true, dimension: 1}
+  phi0: {real: true, dimension: 1}
+  theta: {real: true, range: [0.1, 3.0], dimension: 1}
+  phi: {real: true, dimension: 1}
+  psi: {real: true, dimension: 1}
 coordinates: [theta, phi, psi]
 claims:
   - id: euler-symmetric

@@ -3,14 +3,18 @@ title: Euler's equations of motion from the Lagrange equation for the Euler angl
 # Page: the OCR marks pages 106 and 133 only; counting the page breaks between them (the lines that
 # open with a space) puts the start of Homework 8 on page 108; the partials of the omegas and the
 # final equations are on page 109.
+dimensions: true
 symbols:
-  I1: positive
-  I2: positive
-  I3: positive
-  N1: real
-  N2: real
-  N3: real
-  N_psi: real
+  I1: {positive: true, dimension: "M*L**2"}
+  I2: {positive: true, dimension: "M*L**2"}
+  I3: {positive: true, dimension: "M*L**2"}
+  N1: {real: true, dimension: "M*L**2/T**2"}
+  N2: {real: true, dimension: "M*L**2/T**2"}
+  N3: {real: true, dimension: "M*L**2/T**2"}
+  N_psi: {real: true, dimension: "M*L**2/T**2"}
+  theta: {real: true, dimension: 1}
+  phi: {real: true, dimension: 1}
+  psi: {real: true, dimension: 1}
 coordinates: [theta, phi, psi]
 claims:
   - id: omega-components

@@ -3,23 +3,24 @@ title: "Torque-free symmetric top: precession of omega in the body, phi' = I3 om
 # Page: counting the page breaks after the marker of page 106 (the lines that open with a space), 5.6 opens
 # on page 110; phi' = I3 omega3/(I1 cos theta) is on page 112, sin theta' and the Earth estimate on pages 112-113,
 # the cones on pages 113-114.
+dimensions: true
 symbols:
-  I1: positive
-  I2: positive
-  I3: positive
-  w1: real
-  w2: real
-  w3: real
-  A: real
-  Omega: real
-  L: positive
-  R: positive
-  s: positive
-  theta: {real: true, range: [0.1, 1.4]}
-  phi: real
-  psi: real
-  theta_dot: real
-  S2: nonnegative
+  I1: {positive: true, dimension: "M*L**2"}
+  I2: {positive: true, dimension: "M*L**2"}
+  I3: {positive: true, dimension: "M*L**2"}
+  w1: {real: true, dimension: "1/T"}
+  w2: {real: true, dimension: "1/T"}
+  w3: {real: true, dimension: "1/T"}
+  A: {real: true, dimension: "1/T"}
+  Omega: {real: true, dimension: "1/T"}
+  L: {positive: true, dimension: "M*L**2/T"}
+  R: {positive: true, dimension: L}
+  s: {positive: true, dimension: L}
+  theta: {real: true, range: [0.1, 1.4], dimension: 1}
+  phi: {real: true, dimension: 1}
+  psi: {real: true, dimension: 1}
+  theta_dot: {real: true, dimension: "1/T"}
+  S2: {nonnegative: true, dimension: 1}
 coordinates: [phi, psi]
 claims:
   - id: euler-free-symmetric

@@ -2,18 +2,21 @@ source: {document: goldstein-solutions, chapter: 5, problem: "5.7", page: 114}
 title: Stability of free rotation about the principal axes of an asymmetric body, from linearized Euler equations
 # Page: counting the page breaks after the marker of page 106 (the lines that open with a space), 5.7 opens
 # on page 114; the linearized equations and the frequencies are on page 115.
+dimensions: true
 symbols:
-  I1: positive
-  I2: positive
-  I3: positive
-  w1: real
-  w2: real
-  w3: real
-  w1_dot: real
-  A: real
-  B: real
-  d12: positive
-  d23: positive
+  I1: {positive: true, dimension: "M*L**2"}
+  I2: {positive: true, dimension: "M*L**2"}
+  I3: {positive: true, dimension: "M*L**2"}
+  w1: {real: true, dimension: "1/T"}
+  w2: {real: true, dimension: "1/T"}
+  w3: {real: true, dimension: "1/T"}
+  w1_dot: {real: true, dimension: "1/T**2"}
+  A: {real: true, dimension: "1/T"}
+  B: {real: true, dimension: "1/T"}
+  d12: {positive: true, dimension: "M*L**2"}
+  d23: {positive: true, dimension: "M*L**2"}
+  k: {real: true, dimension: "1/T"}
+  p: {real: true, dimension: "1/T"}
 coordinates: [k, p]
 claims:
   - id: perturbed-euler

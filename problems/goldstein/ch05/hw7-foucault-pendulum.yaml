@@ -3,18 +3,21 @@ title: "Foucault pendulum: the plane of swing turns at omega sin(lambda); T_Fouc
 # Page: the problem opens on page 105 (after the unmarked page break that follows the marker of page 104, before the
 # marker of page 106); the equations of motion and the solution are on page 106, the period after the page break at
 # "q = A e^(i sqrt(g/l) t) + ..." (page 107).
+dimensions: true
 symbols:
-  w: positive
-  theta: {real: true, range: [0, 1.5]}
-  lam: {real: true, range: [-1.5, 1.5]}
-  g: positive
-  l: positive
-  m: positive
-  A: complex
-  B: complex
-  X: real
-  Y: real
-  TE: positive
+  w: {positive: true, dimension: "1/T"}
+  theta: {real: true, range: [0, 1.5], dimension: 1}
+  lam: {real: true, range: [-1.5, 1.5], dimension: 1}
+  g: {positive: true, dimension: "L/T**2"}
+  l: {positive: true, dimension: L}
+  m: {positive: true, dimension: M}
+  A: {complex: true, dimension: L}
+  B: {complex: true, dimension: L}
+  X: {real: true, dimension: L}
+  Y: {real: true, dimension: L}
+  TE: {positive: true, dimension: T}
+  x: {real: true, dimension: L}
+  y: {real: true, dimension: L}
 coordinates: [x, y]
 claims:
   - id: omega-components
