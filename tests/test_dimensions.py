@@ -88,5 +88,5 @@ def test_dimensions_are_written_as_a_physicist_writes_them():
     assert dimensions.show(M * L ** 2 / T ** 2) == "M L^2/T^2"
     assert dimensions.show(1 / (L * T)) == "1/(L T)"
     assert dimensions.show(dimensions.ONE) == "1"
-    assert dimensions.show(L ** dimensions.sp.Rational(1, 2)) == "L^1/2"
+    assert dimensions.show(L ** dimensions.sp.Rational(1, 2)) == "L^(1/2)"
     assert dimensions.same(M * L / L, M) and not dimensions.same(M, L)

@@ -13,6 +13,8 @@ in its `dimensions` hook (harness/language/kinds.py), on top of the consistency 
 
 from __future__ import annotations
 
+import functools
+
 import sympy as sp
 from sympy.core.function import AppliedUndef
 from sympy.physics.units import charge, length, mass, temperature, time
@@ -41,11 +43,17 @@ class DimensionError(Exception):
     """Two things that must agree in dimension do not: the message names both and their dimensions."""
 
 
+@functools.lru_cache(maxsize=1)
+def _base_table():
+    """The base dimensions as the symbols of a problem: what a declared dimension is written in."""
+    from harness.language.symbols import SymbolTable
+    return SymbolTable.build({name: "positive" for name in BASE}, [], file=None)
+
+
 def parse(text, *, where) -> Dimension:
     """A declared dimension, "M*L**2/T**2" or 1, read by the whitelist parser over the base names."""
     from harness.language.parser import ExpressionParser
-    from harness.language.symbols import SymbolTable
-    table = SymbolTable.build({name: "positive" for name in BASE}, [], file=where.get("file"))
+    table = _base_table()
     try:
         expr = ExpressionParser(table).expression(text)
     except SpecError as exc:
@@ -70,7 +78,7 @@ def show(dimension) -> str:
     symbols = {d: name for name, d in BASE.items()}
 
     def written(sign):
-        parts = [f"{symbols[d]}^{abs(p)}" if abs(p) != 1 else symbols[d]
+        parts = [symbols[d] if abs(p) == 1 else f"{symbols[d]}^{abs(p)}" if abs(p).is_Integer else f"{symbols[d]}^({abs(p)})"
                  for d, p in sorted(powers.items(), key=lambda item: list(BASE.values()).index(item[0])) if p * sign > 0]
         return " ".join(parts)
 
