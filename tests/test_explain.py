@@ -22,6 +22,7 @@ def test_explain_an_erratum_shows_the_counterexample_with_both_sides():
     assert "fields, with `given` substituted" in text and "lhs: " in text and "Derivative(g(s, t), s)" in text
     assert "verdict: refuted" in text and "expected: is refuted, so ok" in text
     assert "counterexample: s = " in text and "lhs = " in text and "rhs = " in text and "with g(s, t) = " in text
+    assert "dimensions: consistent (lhs = rhs: " in text  # the file declares dimensions; the slip is not one of them
 
 
 def test_explain_a_numeric_claim_shows_what_no_backend_could_reduce():
@@ -31,6 +32,7 @@ def test_explain_a_numeric_claim_shows_what_no_backend_could_reduce():
     assert "verdict: numeric" in text and "not a proof" in text
     assert "SymPy: unknown" in text and "what it could not reduce: " in text
     assert "20 valid sample point(s), e.g. a = " in text
+    assert "dimensions: consistent" in text
 
 
 def test_explain_needs_one_claim():

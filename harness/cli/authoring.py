@@ -46,8 +46,19 @@ def explain(claim_id, paths, samples, seed, timeout, backend):
         f" ({MEANINGS[verdict]}); expected: {expectation(claim.expect)}, so {'ok' if result['ok'] else 'a MISMATCH'}"),
         soft_wrap=True)
     cli.out.print(Text(printable(result["detail"] or "")), soft_wrap=True)
+    if not (result["detail"] or "").startswith("dimensions: "):
+        cli.out.print(Text(printable(_dimension_line(result.get("dimensions")))), soft_wrap=True)
     for index, part in enumerate(result["steps"] or []):
         _show_part(index, part)
+
+
+def _dimension_line(found):
+    if found is None:
+        return "dimensions: not checked (the file does not declare dimensions)"
+    if not found["consistent"]:
+        return f"dimensions: inconsistent: {found['detail']}"
+    detail = found["detail"]
+    return f"dimensions: consistent ({detail})" if detail else "dimensions: consistent"
 
 
 def _show_claim(claim):

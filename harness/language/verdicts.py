@@ -23,7 +23,8 @@ MEANINGS = {
                     "point contradicts it",
     Verdict.NUMERIC: "no computer algebra system could reduce the difference to 0, but every valid sample point "
                      "agrees: strong evidence, not a proof",
-    Verdict.REFUTED: "a sample point where the two sides differ, confirmed at raised precision",
+    Verdict.REFUTED: "a sample point where the two sides differ, confirmed at raised precision, or two terms "
+                     "or sides whose dimensions differ",
     Verdict.CONFLICT: "a computer algebra system reduces the difference to 0 but a confirmed sample point "
                       "contradicts it (or two systems disagree): a backend or a declaration is wrong",
     Verdict.INCONCLUSIVE: "no proof and too few valid sample points, or out of time",
