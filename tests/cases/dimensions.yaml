@@ -273,3 +273,20 @@ claims:
     lhs: "integrate(integrate(1, (x, 0, l - y)), (y, 0, l))"
     rhs: "l**2/2"
     test: {verdict: proved, dimensions: "lhs = rhs: L^2"}
+  - id: approximation-consistent
+    kind: approximation
+    text: V(x) ~ V(l) + (x - l) V'(l) about x = l, through order 1
+    lhs: "V(x)"
+    rhs: "V(l) + (x - l)*subs(diff(V(u), u), u, l)"
+    small: x
+    at: l
+    order: 1
+    test: {verdict: proved, dimensions: "lhs ~ rhs: M L^2/T^2; x -> at: L"}
+  - id: approximation-length-and-number
+    kind: approximation
+    text: l (1 - cos theta) ~ theta^2/2 through order 1 (true as algebra, the coefficients of orders 0 and 1 vanish)
+    lhs: "l*(1 - cos(theta))"
+    rhs: "theta**2/2"
+    small: theta
+    order: 1
+    test: {verdict: refuted, dimensions: "lhs ~ rhs: l*(1 - cos(theta)) has L, theta**2/2 has 1"}

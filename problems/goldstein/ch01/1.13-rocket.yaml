@@ -51,6 +51,19 @@ claims:
       - "-vp*log(me/(me + mf)) + 60*g*(me - me - mf)/(me + mf)"
       - "vp*log((me + mf)/me) - 60*g*mf/(me + mf)"
     given: {m0: "me + mf"}
+  - id: empty-mass-neglected
+    kind: approximation
+    text: >-
+      I can ignore the empty rocket mass as compared to the fuel mass. me << mf ...
+      v = v' ln((me + mf)/me) - 60 g mf/(me + mf); v = v' ln(mf/me) - 60 g mf/mf
+    note: >-
+      Checked as an approximation in me to order 0, mf fixed: each side is infinite at me = 0, their difference
+      (v' + 60 g) me/mf + O(me^2) tends to 0. It is of order 0 only: the neglected terms are of relative size me/mf
+      (about 10 m/s of the 11.2 km/s for mf/me = 274).
+    lhs: "vp*log((me + mf)/me) - 60*g*mf/(me + mf)"
+    rhs: "vp*log(mf/me) - 60*g*mf/mf"
+    small: me
+    order: 0
   - id: rearranged
     kind: derivation
     text: "with me << mf: v = v' ln(mf/me) - 60 g mf/mf, so (v + 60 g)/v' = ln(mf/me) and exp[(v + 60 g)/v'] = mf/me"
@@ -101,7 +114,5 @@ claims:
 unchecked:
   - text: "The rate of lost mass is negative. The velocity is in the negative direction, so, with the two negative signs the term becomes positive."
     reason: sign discussion in prose
-  - text: "because I know that the ratio is so big, I can ignore the empty rocket mass as compared to the fuel mass, me << mf"
-    reason: an approximation, not an equality; the rearrangements after it are checked
   - text: "if Goldstein hadn't just converted 6800 ft/s from his second edition to 2.1 km/s in his third edition without checking his answer"
     reason: remark on the editions of the book

@@ -21,6 +21,10 @@ symbols:
   psi: {real: true, dimension: 1}
   theta_dot: {real: true, dimension: "1/T"}
   S2: {nonnegative: true, dimension: 1}
+  ep: {positive: true, dimension: 1}
+  c: {positive: true, dimension: 1}
+  u: {positive: true, dimension: 1}
+  v: {real: true, dimension: 1}
 coordinates: [phi, psi]
 claims:
   - id: euler-free-symmetric
@@ -268,6 +272,27 @@ claims:
       phid: "I3*w3/(I1*cos(theta))"
     lhs: "Omega/phid*S2"
     rhs: "(I3 - I1)/I1*w3*(I1*cos(theta)/(I3*w3))*S2"
+  - id: small-angle-step
+    kind: approximation
+    text: >-
+      the following approximations may be made, sin theta' ~ theta', cos theta ~ 1, sin theta'' ~ theta'', and
+      I1/I3 ~ 1 ... we have sin theta' = (I3 - I1)/I1 omega3 (I1 cos theta/(I3 omega3)) sin theta''. Applying the
+      approximations theta' = (I3 - I1)/I1 theta''
+    note: >-
+      The four approximations treat theta, theta'' and (I3 - I1)/I1 (the Earth's 0.00327) as small together: they
+      are written ep times fixed numbers, theta = ep v, theta'' = ep u, I3 = I1 (1 + ep c), and theta' is the angle
+      whose sine the printed relation (sin-theta-prime-earth) gives. Both sides are of order ep^2; their difference
+      is -c^2 u ep^3 + O(ep^4), so the printed theta' is right to leading order, with a relative error of order ep
+      (the next order, I1/I3 = 1 - ep c, is what I1/I3 ~ 1 drops). w3 != 0, as in sin-theta-prime-earth.
+    where: ["w3 != 0"]
+    given:
+      I3: "I1*(1 + ep*c)"
+      theta: "ep*v"
+      th2: "ep*u"
+    lhs: "asin((I3 - I1)/I1*w3*(I1*cos(theta)/(I3*w3))*sin(th2))"
+    rhs: "(I3 - I1)/I1*th2"
+    small: ep
+    order: 2
   - id: separation-formula
     kind: identity
     text: "theta' = d/R = (I3 - I1)/I1 s/R, where R is the radius of the Earth and s the average distance of separation; d = (I3 - I1)/I1 s"
@@ -321,8 +346,6 @@ unchecked:
     reason: "a reference, prose"
   - text: "We may look at the two cone figure angular momentum components, where L is directed along the vertical space axis and theta is the angle between the space and body vertical axis"
     reason: "the geometry of a figure; the components it gives are checked in two-cone-components and phi-dot-first-principles"
-  - text: "the following approximations may be made, sin theta' ~ theta', cos theta ~ 1, sin theta'' ~ theta'', and I1/I3 ~ 1, giving theta' = (I3 - I1)/I1 theta''"
-    reason: "small-angle approximations, not an identity"
   - text: "Earth is considered an oblate spheroid, I3 > I1 and the data says there is 10m for amplitude of separation of pole from rotation axis; s is half the amplitude, 5m"
     reason: "data and a modelling assumption; the numbers are used in separation-value"
   - text: "So because T = (1/2) omega . L is constant, omega precesses around with a constant angle. This tracing is called the space cone ... the body cone. So we have two cones, hugging each other with omega in the direction of the line of contact."

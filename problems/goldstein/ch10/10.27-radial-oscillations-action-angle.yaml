@@ -12,6 +12,7 @@ symbols:
   E: {real: true, dimension: "M*L**2/T**2"}
   U0: {real: true, dimension: "M*L**2/T**2"}
   lam: {real: true, dimension: L}
+  r0: {positive: true, dimension: L}
   J: {positive: true, dimension: "M*L**2/T"}
   w: {real: true, dimension: 1}
   V: {function: [r], dimension: "M*L**2/T**2"}
@@ -38,6 +39,33 @@ claims:
     given: {U: "p_th**2/(2*m*r**2) + V"}
     lhs: "diff(U, r, 2)"
     rhs: "3*p_th**2/(m*r**4) + diff(V, r, 2)"
+  - id: taylor-effective-potential
+    kind: approximation
+    text: "U(r) = U(r0) + (r - r0) U'(r0) + (1/2)(r - r0)^2 U''(r0) + ..."
+    note: >-
+      U is the effective potential l^2/(2 m r^2) + V(r) defined below (l = p_theta, V generic); the truncated series
+      is checked as an approximation: U(r) minus the three printed terms is O((r - r0)^3), about any r0.
+    given: {U: "p_th**2/(2*m*r**2) + V"}
+    lhs: U
+    rhs: "subs(U, r, r0) + (r - r0)*subs(diff(U, r), r, r0) + (r - r0)**2/2*subs(diff(U, r, 2), r, r0)"
+    small: r
+    at: r0
+    order: 2
+  - id: hamiltonian-near-the-minimum
+    kind: approximation
+    text: "H = p_r^2/2m + U(r0 + lambda); this is H = p_r^2/2m + U(r0) + (1/2)(r - r0)^2 U''(r0)"
+    note: >-
+      r0 is the minimum of U, U'(r0) = -l^2/(m r0^3) + V'(r0) = 0, so l^2 = p_theta^2 = m r0^3 V'(r0) (given), and the
+      first-order term of taylor-effective-potential drops out: H minus the printed terms is O((r - r0)^3), i.e.
+      O(lambda^3) with lambda = r - r0. The next printed line, with lambda^2 U''(r0)/2, is the same expression.
+    given:
+      p_th: "sqrt(m*r0**3*subs(diff(V, r), r, r0))"
+      U: "p_th**2/(2*m*r**2) + V"
+    lhs: "p_r**2/(2*m) + U"
+    rhs: "p_r**2/(2*m) + subs(U, r, r0) + (r - r0)**2/2*subs(diff(U, r, 2), r, r0)"
+    small: r
+    at: r0
+    order: 2
   - id: small-energy
     kind: identity
     text: "H = p_r^2/2m + U(r0) + lambda^2 U''(r0)/2 = E; with eps = E - U(r0), eps = p_r^2/2m + lambda^2 k/2"
@@ -91,7 +119,5 @@ claims:
     lhs: "diff(lamw, w)*diff(prw, J) - diff(lamw, J)*diff(prw, w)"
     rhs: 1
 unchecked:
-  - text: "U(r) = U(r0) + (r - r0) U'(r0) + (1/2)(r - r0)^2 U''(r0) + ...; H = p_r^2/2m + U(r0) + lambda^2 U''(r0)/2"
-    reason: "a truncated Taylor series (an approximation for small lambda), not an identity"
   - text: "k > 0 because we are at a minimum that is concave up"
     reason: "a qualitative condition on the potential"
