@@ -1,4 +1,5 @@
-"""The HTML report: the math of the claims, the page's content, the `report` command, and the page in a real browser."""
+"""The HTML report: the math of the claims as written, the index and the problem pages, the `report` command,
+and the pages in a real browser (search, filters and permalinks across pages)."""
 
 import json
 import os
@@ -6,18 +7,19 @@ import re
 import shutil
 import subprocess
 import sys
+import time
 import xml.etree.ElementTree as ET
 from html.parser import HTMLParser
 from pathlib import Path
 
 import pytest
-import sympy as sp
 import yaml
 
 from harness.language.spec import build_problem
+from harness.language.verdicts import Verdict, is_ok
 from harness.report import annotations, render_html, write_html
 from harness.report import json_report as reports
-from harness.report.html import safe_mathml
+from harness.report.html import report_files, safe_mathml
 from harness.report.mathml import claim_math
 from harness.settings import Settings
 
@@ -86,6 +88,36 @@ claims:
     where: ["a > 0"]
 """
 
+PENDULUM = """
+source: {document: synthetic, chapter: 3, problem: "3.8", page: 80}
+title: A pendulum, as written
+symbols:
+  m: positive
+  g: positive
+  l: positive
+  a: real
+  p: real
+  q: real
+coordinates: [theta]
+claims:
+  - id: euler-lagrange
+    kind: identity
+    text: the Euler-Lagrange expression of the pendulum is m l^2 theta'' + m g l sin theta
+    given: {L: "m*l**2*theta_dot**2/2 + m*g*l*cos(theta)"}
+    lhs: "EL(L, theta)"
+    rhs: "m*l**2*theta_ddot + m*g*l*sin(theta)"
+  - id: derivative-of-a-sum
+    kind: identity
+    text: d/dq (-p sin a + q cos a) = cos a
+    lhs: "diff(-p*sin(a) + q*cos(a), q)"
+    rhs: "cos(a)"
+  - id: long-sum
+    kind: identity
+    text: a formula wider than its card
+    lhs: "LONG_SUM"
+    rhs: "820*a"
+""".replace("LONG_SUM", " + ".join(f"{k}*a" for k in range(1, 41)))
+
 OUTCOMES = {  # claim id -> what the run reported (verdict, ok, failing_step, counterexample, steps)
     "binomial": ("proved", [("lhs = rhs", "proved", "zero", "expand", 60)], None, None),
     "chain": ("refuted", [("step 1 = step 2", "proved", "zero", "expand_trig", 60),
@@ -102,37 +134,55 @@ OUTCOMES = {  # claim id -> what the run reported (verdict, ok, failing_step, co
                      "functions": ["f(a) = 1 + a"]}),
     "eom-corrected": ("proved", [("x", "proved", "zero", "as written", 60)], None, None),
     "rotation": ("proved", [("lhs = rhs", "proved", "zero", "trigsimp", 60)], None, None),
+    "euler-lagrange": ("proved", [("lhs = rhs", "proved", "zero", "simplify", 60)], None, None),
+    "derivative-of-a-sum": ("proved", [("lhs = rhs", "proved", "zero", "expand", 60)], None, None),
+    "long-sum": ("proved", [("lhs = rhs", "proved", "zero", "expand", 60)], None, None),
 }
+
 DETAILS = {"too-slow": "timed out after 3 s", "broken": "ZeroDivisionError: division by zero (at numeric.py:10)"}
+DIMENSIONS = {"binomial": {"consistent": True, "detail": "every term has 1"},
+              "eom-printed": {"consistent": False, "detail": "m*x_ddot has M L/T^2, 1 has 1"}}  # the others: none
+FILES = {"3.7-every-verdict.yaml": SPEC, "3.8-pendulum-as-written.yaml": PENDULUM}
+
+
+def _record(problem, claim, path):
+    verdict, steps, failing, example = OUTCOMES[claim.id]
+    parts = None
+    if steps:
+        parts = [{"label": label, "verdict": v, "detail": f"{label}: {v}",
+                  "counterexample": example if i == failing else None,
+                  "symbolic": [{"backend": "sympy", "result": result, "strategy": strategy, "seconds": 0.05}],
+                  "valid_samples": samples} for i, (label, v, result, strategy, samples) in enumerate(steps)]
+    record = {
+        "id": claim.global_id, "file": str(path), "kind": claim.kind, "expect": claim.expect,
+        "verdict": verdict, "ok": is_ok(claim.expect, Verdict(verdict)), "source": problem.source,
+        "title": problem.title, "text": claim.text, "note": claim.note, "erratum": claim.erratum,
+        "corrects": f"{problem.stem}/{claim.corrects}" if claim.corrects else None,
+        "steps": parts, "failing_step": failing, "counterexample": example,
+        "detail": DETAILS.get(claim.id, f"{verdict} detail"), "seconds": 0.25, "math": claim_math(claim)}
+    if claim.id in DIMENSIONS:
+        record["dimensions"] = DIMENSIONS[claim.id]
+    return record
 
 
 def synthetic_report(tmp_path, maxima=True):
-    """A JSON report with every verdict, built from real parsed claims (so that the math is real)."""
-    path = tmp_path / "problems" / "synthetic" / "3.7-every-verdict.yaml"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(SPEC, encoding="utf-8")
-    problem = build_problem(yaml.safe_load(SPEC), path)
+    """A JSON report of two problem files with every verdict, built from real parsed claims (so that the math is
+    real)."""
     results = []
-    for claim in problem.claims:
-        verdict, steps, failing, example = OUTCOMES[claim.id]
-        from harness.language.verdicts import Verdict, is_ok
-        parts = None
-        if steps:
-            parts = [{"label": label, "verdict": v, "detail": f"{label}: {v}",
-                      "counterexample": example if i == failing else None,
-                      "symbolic": [{"backend": "sympy", "result": result, "strategy": strategy, "seconds": 0.05}],
-                      "valid_samples": samples} for i, (label, v, result, strategy, samples) in enumerate(steps)]
-        results.append({
-            "id": claim.global_id, "file": str(path.relative_to(tmp_path)), "kind": claim.kind, "expect": claim.expect,
-            "verdict": verdict, "ok": is_ok(claim.expect, Verdict(verdict)), "source": problem.source,
-            "title": problem.title, "text": claim.text, "note": claim.note, "erratum": claim.erratum,
-            "corrects": f"{problem.stem}/{claim.corrects}" if claim.corrects else None,
-            "steps": parts, "failing_step": failing, "counterexample": example,
-            "detail": DETAILS.get(claim.id, f"{verdict} detail"), "seconds": 0.25, "math": claim_math(claim)})
+    for name, text in FILES.items():
+        path = tmp_path / "problems" / "synthetic" / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text, encoding="utf-8")
+        problem = build_problem(yaml.safe_load(text), path)
+        results += [_record(problem, claim, path.relative_to(tmp_path)) for claim in problem.claims]
     report = reports.json_report(results, settings=Settings(samples=60, seed=7, timeout=3.0), seconds=12.5, unchecked=2)
     if maxima:
         report["run"]["versions"]["maxima"] = "5.47.0"
     return report
+
+
+def files_of(report):
+    return dict(report_files(report))
 
 
 class Page(HTMLParser):
@@ -178,26 +228,108 @@ def report(tmp_path):
     return synthetic_report(tmp_path)
 
 
-def test_math_of_every_field_shape(tmp_path):
-    problem = build_problem(yaml.safe_load(SPEC), tmp_path / "x.yaml")
-    claims = {c.id: c for c in problem.claims}
+def math_text(markup):
+    """The characters of a formula in reading order (a browser's textContent of it)."""
+    return "".join(ET.fromstring(markup).itertext())
+
+
+def claims_of(text, path="x.yaml"):
+    return {c.id: c for c in build_problem(yaml.safe_load(text), Path(path)).claims}
+
+
+# -- the math of a claim, as written --------------------------------------------------------------------------
+
+def test_math_of_every_field_shape():
+    claims = claims_of(SPEC)
     binomial = claim_math(claims["binomial"])
     assert [e["label"] for e in binomial] == ["lhs = rhs"]
+    assert math_text(binomial[0]["mathml"]) == "(a+b)2=a2+2ab+b2"
     chain = claim_math(claims["chain"])
     assert [(e["field"], e["index"]) for e in chain] == [("steps", i) for i in range(4)]
+    assert math_text(chain[1]["mathml"]) == "cos(a)2\u2212sin(a)2"
     eom = claim_math(claims["eom-corrected"])
     assert [e["field"] for e in eom] == ["lagrangian", "equations"]
     assert "<mover><mi>x</mi><mo>&#729;</mo></mover>" in eom[0]["mathml"], "a coordinate's derivative is printed with a dot"
     assert "<mi>t</mi>" not in eom[0]["mathml"], "a coordinate is printed bare, x rather than x(t)"
+    assert math_text(eom[1]["mathml"]) == "m\u1e8b\u0308+kx=0".replace("\u1e8b\u0308", "x\u00a8")
     rotation = claim_math(claims["rotation"])
     assert "<mtable>" in rotation[0]["mathml"] and rotation[-1]["field"] == "where"
-    for claim in problem.claims:
+    assert math_text(rotation[-1]["mathml"]) == "a>0"
+    broken = claim_math(claims["broken"])
+    assert [(e["field"], e.get("key"), math_text(e["mathml"])) for e in broken] == [
+        ("expr", None, "mk"), ("value", None, "3"), ("given", "m", "m=1"), ("given", "k", "k=3")]
+    for claim in claims.values():
         for entry in claim_math(claim):
             assert "error" not in entry, (claim.id, entry)
             root = ET.fromstring(entry["mathml"])  # well-formed XML, numeric character references only
             assert root.tag == "{http://www.w3.org/1998/Math/MathML}math"
             assert safe_mathml(entry["mathml"]) is not None
             assert entry["mathml"].isascii()
+
+
+def test_math_as_written_with_the_given_definitions():
+    """Issue 12 item 4: EL(L, theta) is shown as written, L as a given definition; a derivative of a sum has
+    its parentheses."""
+    claims = claims_of(PENDULUM)
+    euler = claim_math(claims["euler-lagrange"])
+    assert [(e["field"], e.get("key")) for e in euler] == [("lhs = rhs", None), ("given", "L")]
+    assert "<mi>EL</mi>" in euler[0]["mathml"]
+    assert math_text(euler[0]["mathml"]) == "EL(L,\u03b8)=ml2\u03b8\u00a8+mglsin(\u03b8)", "not the chain rule"
+    assert math_text(euler[1]["mathml"]) == "L=ml2\u03b8\u02d922+mglcos(\u03b8)"
+    derivative = claim_math(claims["derivative-of-a-sum"])[0]
+    assert math_text(derivative["mathml"]) == "\u2202\u2202q(\u2212psin(a)+qcos(a))=cos(a)"
+
+
+NOTATION = """
+source: {document: t, chapter: 1, problem: "1", page: 1}
+symbols: {x: real, y: real, a: positive, omega: real, f: {function: [x]}}
+coordinates: [x]
+canonical: {q: [x], p: [y]}
+claims:
+"""
+WRITTEN = {  # spec text -> the formula's characters as printed
+    "integrate(x*y, (y, 0, a - x), (x, 0, a))": "\u222b0a\u222b0a\u2212xxydydx",  # the innermost dy first
+    "Sum(1/n**2, (n, 1, oo))": "\u2211n=1\u221e1n2",
+    "limit(sin(y)/y, y, 0, '+')": "limy\u21920+sin(y)y",
+    "subs(diff(y**3, y), y, 2)": "(\u2202\u2202y(y3))|y=2",
+    "diff(f, x, 2)": "\u22022f\u2202x2",
+    "Dt(x*y)": "ddt(xy)",
+    "PB(x, y)": "[x,y]",
+    "Abs(x) + factorial(3)": "|x|+3!",
+    "2*3*x": "2\u00b73x",
+    "x*(-y) - (a - x)": "x(\u2212y)\u2212(a\u2212x)",
+    "-(x + y)**2": "\u2212(x+y)2",
+    "(x**y)**2": "(xy)2",
+    "1e-5*x": "1\u00d710\u22125x",
+    "omega*pi + atan(x)": "\u03c9\u03c0+arctan(x)",
+    "transpose(Matrix([[x, 1], [0, y]]))": "(x10y)T",
+    r"{tex: '\frac{\partial\,\mathrm{u}}{\partial y}'}": "\u2202u\u2202y",
+}
+
+
+def test_each_notation_as_written():
+    claims = "".join(f"  - {{id: c{i}, kind: identity, text: t, given: {{u: 'x*y'}}, lhs: {json.dumps(text) if not text.startswith('{') else text}, rhs: '0'}}\n"
+                     for i, text in enumerate(WRITTEN))
+    problem = build_problem(yaml.safe_load(NOTATION + claims), Path("t.yaml"))
+    for claim, (text, expected) in zip(problem.claims, WRITTEN.items()):
+        entry = claim_math(claim)[0]
+        assert math_text(entry["mathml"]) == expected + "=0", text
+
+
+def test_a_huge_expression_falls_back_to_text(monkeypatch):
+    import harness.report.mathml as math_render
+    monkeypatch.setattr(math_render, "MAX_MATHML", 100)
+    entry = claim_math(claims_of(SPEC)["chain"])[0]
+    assert "mathml" not in entry and "too large" in entry["error"] and entry["text"] == "cos(2*a)"
+
+
+def test_text_that_cannot_be_typeset_is_shown_as_written():
+    import dataclasses
+    claim = claims_of(SPEC)["binomial"]
+    broken = dataclasses.replace(claim, raw={**claim.raw, "lhs": "(a + b", "rhs": "x" * 5000})
+    [entry] = claim_math(broken)
+    assert "mathml" not in entry and entry["error"].startswith("cannot typeset: SyntaxError")
+    assert entry["text"].startswith("(a + b = xxx") and len(entry["text"]) < 2100
 
 
 def test_tensor_and_mapping_math():
@@ -220,27 +352,19 @@ claims:
 """)
     problem = build_problem(doc, Path("t.yaml"))
     eps, rot = (claim_math(c) for c in problem.claims)
-    assert "&#949;" in eps[0]["mathml"] and "&#948;" in eps[0]["mathml"], "ε and δ, not levicivita()"
+    assert math_text(eps[0]["mathml"]) == "\u03b5ijk\u03b5ijm=2\u03b4km", "ε and δ, not levicivita()"
     assert [(e["label"], e["key"]) for e in rot] == [("transform Q", "Q"), ("transform P", "P")]
-    assert rot[0]["mathml"].count("<mo>=</mo>") == 1
+    assert math_text(rot[0]["mathml"]) == "Q=qcos(\u03b1)\u2212psin(\u03b1)"
 
 
-def test_a_huge_expression_falls_back_to_text(monkeypatch, tmp_path):
-    import harness.report.mathml as math_render
-    monkeypatch.setattr(math_render, "MAX_MATHML", 100)
-    problem = build_problem(yaml.safe_load(SPEC), tmp_path / "x.yaml")
-    entry = claim_math(problem.claims[1])[0]
-    assert "mathml" not in entry and "too large" in entry["error"] and "cos" in entry["text"]
+# -- the index and the problem pages ------------------------------------------------------------------------
 
-
-def test_page_has_every_verdict_and_the_run(report):
-    html = render_html(report)
-    page = Page(html)
+def test_index_has_every_verdict_and_the_run(report):
+    page = Page(render_html(report))
     summary = report["summary"]
-    assert {summary[v] for v in ("proved", "numeric", "refuted", "conflict", "inconclusive", "error")} - {0} == {1, 2, 3}
     for verdict in ("proved", "numeric", "refuted", "conflict", "inconclusive", "error"):
-        tile = page.ids[f"tile-{verdict}"]
-        assert Page.text(tile) == f"{summary[verdict]} {verdict}"
+        assert Page.text(page.ids[f"tile-{verdict}"]) == f"{summary[verdict]} {verdict}"
+        assert summary[verdict] == sum(c["verdict"] == verdict for c in report["claims"]) > 0
     assert Page.text(page.ids["tile-mismatches"]).startswith(f"{summary['mismatches']} ")
     assert summary["mismatches"] == 4 and summary["errata_confirmed"] == 1
     header = Page.text(page.elements[[e["tag"] for e in page.elements].index("header")])
@@ -251,19 +375,36 @@ def test_page_has_every_verdict_and_the_run(report):
         k: v for k, v in report["run"]["versions"].items() if k != "maxima"}}})).elements[0])
 
 
-def test_page_chart_table_and_cards(report):
-    page = Page(render_html(report))
+def test_index_chart_lists_and_problem_table(report):
+    html = render_html(report)
+    page = Page(html)
     bars = [e for e in page.elements if e["tag"] == "rect" and "bar" in Page.classes(e)]
     assert sorted(b["attrs"]["data-verdict"] for b in bars) == ["conflict", "error", "inconclusive", "numeric",
                                                                 "proved", "refuted"]
     assert "synthetic ch. 3" in Page.text(page.ids["chart"])
     rows = [e for e in page.ids["problems"]["inner"] if e["tag"] == "tr"]
-    assert len(rows) == 2  # the head and the one problem
-    link = [e for e in rows[1]["inner"] if e["tag"] == "a"][0]
-    assert link["attrs"]["href"] == "#file-3.7-every-verdict" and "file-3.7-every-verdict" in page.ids
+    assert [r["attrs"].get("data-stem") for r in rows] == [None, "3.7-every-verdict", "3.8-pendulum-as-written"]
+    links = [[e for e in r["inner"] if e["tag"] == "a"][0]["attrs"]["href"] for r in rows[1:]]
+    assert links == ["problems/3.7-every-verdict.html", "problems/3.8-pendulum-as-written.html"]
     cells = [Page.text(e) for e in rows[1]["inner"] if e["tag"] == "td"]
     assert cells == ["3", "3.7", "77", "Every verdict", "3", "1", "2", "1", "1", "1", "4"]
+    listed = {name: [(Page.text(a), a["attrs"]["href"]) for a in page.ids[name]["inner"] if a["tag"] == "a"]
+              for name in ("conflict-list", "mismatches", "errata")}
+    card = lambda claim_id: (f"3.7-every-verdict/{claim_id}", f"problems/3.7-every-verdict.html#3.7-every-verdict/{claim_id}")
+    assert listed["conflict-list"] == [card("cas-conflict")]
+    assert listed["mismatches"] == [card(c) for c in ("chain", "cas-conflict", "too-slow", "broken")]
+    assert listed["errata"] == [card("eom-printed")]
+    assert "the right-hand side is 0, not 1" in Page.text(page.ids["errata"])
+    assert "<article" not in html and "<math" not in html, "the cards are on the problem pages"
+
+
+def test_problem_pages_have_a_card_per_claim(report):
+    files = files_of(report)
+    assert list(files) == ["problems/3.7-every-verdict.html", "problems/3.8-pendulum-as-written.html", "claims.js",
+                           "index.html"]
+    first, second = Page(files["problems/3.7-every-verdict.html"]), Page(files["problems/3.8-pendulum-as-written.html"])
     for claim in report["claims"]:
+        page = first if claim["id"].startswith("3.7-") else second
         card = page.ids[claim["id"]]  # the stable anchor is the claim's global id
         assert card["tag"] == "article" and card["attrs"]["data-verdict"] == claim["verdict"]
         assert card["attrs"]["data-ok"] == ("ok" if claim["ok"] else "mismatch")
@@ -272,10 +413,19 @@ def test_page_chart_table_and_cards(report):
         assert ("ok: expected" if claim["ok"] else "mismatch: expected") in text
         maths = [e for e in card["inner"] if e["tag"] == "math"]
         assert len(maths) == len(claim["math"]) > 0
+    nav = lambda page, rel: [e["attrs"]["href"] for e in page.elements if e["attrs"].get("rel") == rel]
+    assert page_link(first) == page_link(second) == "../index.html"
+    assert nav(first, "next") == ["3.8-pendulum-as-written.html"] and nav(first, "prev") == []
+    assert nav(second, "prev") == ["3.7-every-verdict.html"] and nav(second, "next") == []
+    assert "file-3.8-pendulum-as-written" in second.ids
+
+
+def page_link(page):
+    return page.ids["to-index"]["attrs"]["href"]
 
 
 def test_card_details(report):
-    page = Page(render_html(report))
+    page = Page(files_of(report)["problems/3.7-every-verdict.html"])
     chain = page.ids["3.7-every-verdict/chain"]
     text = Page.text(chain)
     assert "SymPy (expand_trig)" in text and "SymPy: no proof" in text and "claim took 0.25 s" in text
@@ -298,18 +448,76 @@ def test_card_details(report):
     assert "timed out after 3 s" in Page.text(page.ids["3.7-every-verdict/too-slow"])
     assert "ZeroDivisionError" in Page.text(page.ids["3.7-every-verdict/broken"])
     assert "(no free symbols)" not in printed
+    broken_math = [e for e in page.ids["3.7-every-verdict/broken"]["inner"] if "given" in Page.classes(e)]
+    assert [Page.text(e) for e in broken_math] == ["m = 1", "k = 3"]
 
 
-def test_page_is_self_contained_and_escapes_the_spec(report):
-    report["claims"][0]["text"] = "<script>alert(1)</script> & <b>"
+def test_cards_show_the_dimension_check(report):
+    """The record's "dimensions" on the card; a record without it (an older report) or with null shows none."""
+    report["claims"][1]["dimensions"] = None  # chain
+    page = Page(files_of(report)["problems/3.7-every-verdict.html"])
+    lines = {c["id"]: [Page.text(e) for e in page.ids[c["id"]]["inner"] if "dimensions" in Page.classes(e)]
+             for c in report["claims"] if c["id"].startswith("3.7-")}
+    assert lines.pop("3.7-every-verdict/binomial") == ["dimensions: consistent"]
+    assert lines.pop("3.7-every-verdict/eom-printed") == ["dimensions: inconsistent: m*x_ddot has M L/T^2, 1 has 1"]
+    assert all(found == [] for found in lines.values()), lines
+    assert "dimensions" not in report["claims"][2]
+    assert reports.report_error(report) is None
+    bad = {**report, "claims": [{**report["claims"][0], "dimensions": {"consistent": "yes"}}]}
+    assert "dimensions" in reports.report_error(bad)
+
+
+def test_claims_index_lists_every_claim_with_its_page(report):
+    files = files_of(report)
+    script = files["claims.js"]
+    assert script.startswith("window.claimcheckClaims = ") and script.isascii()
+    index = json.loads(script.removeprefix("window.claimcheckClaims = ").rstrip().removesuffix(";"))
+    by_id = {row[0]: row for row in index["claims"]}
+    assert list(by_id) == [c["id"] for c in report["claims"]]
+    for claim in report["claims"]:
+        claim_id, page, verdict, kind, flags, text, more = by_id[claim["id"]]
+        assert f'id="{claim_id}"' in files[index["pages"][page][0]], "the page named holds the card"
+        assert index["verdicts"][verdict] == claim["verdict"] and index["kinds"][kind] == claim["kind"]
+        assert flags & 1 == claim["ok"] and text == claim["text"]
+        assert bool(flags & 2) == (not claim["expect"] or bool(claim["erratum"]))
+    assert "the right-hand side is 0, not 1" in by_id["3.7-every-verdict/eom-printed"][6]
+
+
+def test_pages_are_self_contained_and_escape_the_spec(report):
+    report["claims"][1]["text"] = "<script>alert(1)</script> & <b>"  # chain: a mismatch, listed on the index
     report["claims"][1]["math"][0]["mathml"] = '<math><mi onclick="alert(1)">x</mi></math>'
     report["claims"][2]["math"][0]["mathml"] = "<math><script>alert(2)</script></math>"
-    html = render_html(report)
-    assert "<script>alert" not in html and "&lt;script&gt;alert(1)" in html
-    assert 'onclick="alert' not in html and "MathML refused by the sanitizer" in html
-    assert html.count("<script>") == 1 and "<script src" not in html and "<link" not in html
-    urls = set(re.findall(r"https?://[^\s\"'<>)]+", html))
-    assert urls <= {"http://www.w3.org/1998/Math/MathML", "http://www.w3.org/2000/svg"}, urls
+    files = files_of(report)
+    for name, html in files.items():
+        if name == "claims.js":
+            continue
+        assert "<script>alert" not in html and 'onclick="alert' not in html, name
+        assert "<script src" not in html and "<link" not in html, name
+        urls = set(re.findall(r"https?://[^\s\"'<>)]+", html))
+        assert urls <= {"http://www.w3.org/1998/Math/MathML", "http://www.w3.org/2000/svg"}, urls
+    assert "&lt;script&gt;alert(1)" in files["index.html"] and files["index.html"].count("<script>") == 1
+    page = files["problems/3.7-every-verdict.html"]
+    assert "&lt;script&gt;alert(1)" in page and "MathML refused by the sanitizer" in page and "<script" not in page
+    assert "script-src 'none'" in page, "a problem page runs no script"
+    claims = json.loads(files["claims.js"].removeprefix("window.claimcheckClaims = ").rstrip().removesuffix(";"))
+    assert claims["claims"][1][5] == "<script>alert(1)</script> & <b>", "claims.js is data, read back as text"
+
+
+def test_page_names_are_plain_file_names_and_distinct(report, tmp_path):
+    first = dict(report["claims"][0])
+    stems = ["..", "a b?c#d%2F", "Same", "same", ".hidden", "plain-1.2", "\u00e9t\u00e9"]
+    claims = [{**first, "id": f"{stem}/c", "file": f"problems/x/{i}.yaml"} for i, stem in enumerate(stems)]
+    bad = {**report, "claims": claims, "summary": reports.summary(claims)}
+    index = write_html(tmp_path / "site", bad)
+    written = sorted(str(p.relative_to(tmp_path / "site")) for p in (tmp_path / "site").rglob("*") if p.is_file())
+    pages = [name for name in written if name.startswith("problems/")]
+    assert len(pages) == len(stems) and len({p.lower() for p in pages}) == len(stems)
+    assert all(re.fullmatch(r"problems/[A-Za-z0-9_][A-Za-z0-9._-]*\.html", p) for p in pages), pages
+    assert "problems/plain-1.2.html" in pages and "problems/Same.html" in pages
+    rows = [e for e in Page(index.read_text()).ids["problems"]["inner"] if e["tag"] == "tr" and "data-stem" in e["attrs"]]
+    for row in rows:
+        href = [e for e in row["inner"] if e["tag"] == "a"][0]["attrs"]["href"]
+        assert f'id="{row["attrs"]["data-stem"]}/c"' in (tmp_path / "site" / href).read_text()
 
 
 def test_report_command_renders_a_saved_json_and_annotates(report, tmp_path):
@@ -318,8 +526,10 @@ def test_report_command_renders_a_saved_json_and_annotates(report, tmp_path):
     result = subprocess.run([sys.executable, "-m", "harness.cli", "report", str(saved), "--html", str(tmp_path / "html"),
                              "--github"], capture_output=True, text=True, cwd=tmp_path, timeout=120)
     assert result.returncode == 0, result.stderr
-    html = (tmp_path / "html" / "index.html").read_text(encoding="utf-8")
-    assert html == render_html(json.loads(saved.read_text())), "the page is the JSON's, without re-parsing specs"
+    expected = files_of(json.loads(saved.read_text()))
+    for name, text in expected.items():
+        assert (tmp_path / "html" / name).read_text(encoding="utf-8") == text, "the pages are the JSON's, without specs"
+    assert expected["index.html"] == render_html(json.loads(saved.read_text()))
     lines = result.stdout.splitlines()
     assert len(lines) == report["summary"]["mismatches"]
     chain = [line for line in lines if "chain" in line][0]
@@ -342,98 +552,24 @@ def test_a_real_run_writes_the_html_report(tmp_path):
     saved = json.loads((tmp_path / "r.json").read_text())
     for claim in saved["claims"]:
         assert [e["label"] for e in claim["math"]] == ["lhs = rhs"] and claim["math"][0]["mathml"].startswith("<math")
-    html = (tmp_path / "html" / "index.html").read_text(encoding="utf-8")
-    assert html == render_html(saved)
-    page = Page(html)
+    assert (tmp_path / "html" / "index.html").read_text(encoding="utf-8") == render_html(saved)
+    page = Page((tmp_path / "html" / "problems" / "mismatch.html").read_text(encoding="utf-8"))
     wrong = Page.text(page.ids["mismatch/binomial-wrong"])
     assert "refuted" in wrong and "mismatch: expected holds" in wrong and "lhs" in wrong
     right = Page.text(page.ids["mismatch/binomial-right"])
     assert "proved" in right and "ok: expected holds" in right and "SymPy (expand)" in right
 
 
-# -- in a real browser -------------------------------------------------------------------------------------------
-
-def chromium_or_skip():
-    from harness.report.browser import find_chromium
-    found = find_chromium()
-    if found is None and os.geteuid() == 0 and shutil.which("apt-get"):
-        env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
-        for command in (["apt-get", "install", "-y", "-q", "chromium"], ["apt-get", "update", "-q"],
-                        ["apt-get", "install", "-y", "-q", "chromium"]):
-            try:
-                subprocess.run(command, capture_output=True, timeout=600, env=env)
-            except (OSError, subprocess.TimeoutExpired):
-                break
-            found = find_chromium()
-            if found:
-                break
-    if found is None:
-        pytest.skip("chromium is not installed and could not be installed (apt-get install chromium)")
-    return found
+def test_the_index_holds_no_card_however_many_claims(report):
+    """Issue 12 item 3: the index grows by a table row per problem, not by the claims' cards."""
+    claims = [{**c, "id": f"copy{k}-{c['id']}"} for k in range(30) for c in report["claims"]]
+    big = render_html({**report, "claims": claims, "summary": reports.summary(claims)})
+    small = render_html(report)
+    assert "<article" not in big and "<math" not in big
+    assert big.count('<tr class=') - small.count('<tr class=') == 29 * (2 + 4 + 1 + 1), "problems and listed claims"
 
 
-VISIBLE = "[...document.querySelectorAll('article.card')].filter(c => !c.hidden).map(c => c.id)"
-
-
-def test_the_page_in_a_headless_browser(report, tmp_path):
-    from harness.report.browser import Browser
-    executable = chromium_or_skip()
-    page_path = write_html(tmp_path / "html", report)
-    ids = {c["verdict"]: [] for c in report["claims"]}
-    for c in report["claims"]:
-        ids[c["verdict"]].append(c["id"])
-    with Browser(executable, width=1280, height=1000) as browser:
-        page = browser.open(page_path.resolve().as_uri())
-        sizes = page.evaluate("[...document.querySelectorAll('math')].map(m => { const r = m.getBoundingClientRect();"
-                              " return [r.width, r.height]; })")
-        assert len(sizes) == sum(len(c["math"]) for c in report["claims"])
-        assert all(w > 0 and h > 0 for w, h in sizes), "every formula is laid out"
-        fraction = page.evaluate("(() => { const f = document.querySelector('mfrac'); const r = f.getBoundingClientRect();"
-                                 " return [r.width, r.height]; })()")
-        assert fraction[0] > 0 and fraction[1] > 0
-        assert page.evaluate("document.querySelector('math').namespaceURI") == "http://www.w3.org/1998/Math/MathML"
-        all_ids = [c["id"] for c in report["claims"]]
-        assert page.evaluate(VISIBLE) == all_ids
-        page.screenshot(tmp_path / "report.png")
-
-        page.evaluate("document.getElementById('f-mismatches').click()")
-        assert page.evaluate(VISIBLE) == [c["id"] for c in report["claims"] if not c["ok"]]
-        assert page.evaluate("document.getElementById('f-count').textContent") == f"4 of {len(all_ids)} claims"
-        page.evaluate("document.getElementById('f-mismatches').click()")
-        page.evaluate("document.getElementById('f-errata').click()")
-        assert page.evaluate(VISIBLE) == ["3.7-every-verdict/eom-printed"]
-        page.evaluate("document.getElementById('f-errata').click()")
-        for verdict in ("refuted", "conflict", "error"):
-            page.evaluate(f"(() => {{ const s = document.getElementById('f-verdict'); s.value = '{verdict}';"
-                          " s.dispatchEvent(new Event('change')); })()")
-            assert page.evaluate(VISIBLE) == ids[verdict]
-        page.evaluate("(() => { const s = document.getElementById('f-verdict'); s.value = '';"
-                      " s.dispatchEvent(new Event('change')); })()")
-        page.evaluate("(() => { const s = document.getElementById('f-kind'); s.value = 'equations-of-motion';"
-                      " s.dispatchEvent(new Event('change')); })()")
-        assert page.evaluate(VISIBLE) == ["3.7-every-verdict/eom-printed", "3.7-every-verdict/eom-corrected"]
-        page.evaluate("(() => { const s = document.getElementById('f-kind'); s.value = '';"
-                      " s.dispatchEvent(new Event('change')); })()")
-        page.evaluate("(() => { const s = document.getElementById('f-search'); s.value = 'SQRT(a^2';"
-                      " s.dispatchEvent(new Event('input')); })()")
-        assert page.evaluate(VISIBLE) == ["3.7-every-verdict/cas-conflict"]
-        page.evaluate("(() => { const s = document.getElementById('f-search'); s.value = 'no such claim';"
-                      " s.dispatchEvent(new Event('input')); })()")
-        assert page.evaluate(VISIBLE) == [] and page.evaluate("document.getElementById('f-empty').hidden") is False
-        assert page.evaluate("document.querySelector('section.problem').hidden") is True
-        page.evaluate("document.getElementById('tile-refuted').click()")
-        assert page.evaluate(VISIBLE) == ids["refuted"] and page.evaluate("document.getElementById('f-search').value") == ""
-        page.evaluate("location.hash = '#3.7-every-verdict/binomial'")  # a link to a hidden claim shows it again
-        page.evaluate("new Promise(r => setTimeout(r, 100))")
-        assert "3.7-every-verdict/binomial" in page.evaluate(VISIBLE)
-        page.evaluate("document.getElementById('f-mismatches').click()")
-        page.screenshot(tmp_path / "report-mismatches.png")
-        assert page.console_errors() == []
-        assert page.requests() == [page_path.resolve().as_uri()], "the page loads nothing else"
-    assert (tmp_path / "report.png").stat().st_size > 10_000
-
-
-def test_page_shows_proof_rates_the_backend_notice_and_conflicts(report):
+def test_index_shows_proof_rates_the_backend_notice_and_conflicts(report):
     alone = {"binomial": {"sympy": True, "maxima": False}, "rotation": {"sympy": True, "maxima": True},
              "eom-corrected": {"sympy": False, "maxima": True}}
     for claim in report["claims"]:
@@ -457,12 +593,152 @@ def test_problems_are_in_natural_order(report):
     for stem in ("1.10-later", "1.9-earlier", "notes-1.2-notes"):
         claims.append({**first, "id": f"{stem}/c", "file": f"problems/x/{stem}.yaml"})
     page = render_html({**report, "claims": claims, "summary": reports.summary(claims)})
-    assert page.index("file-1.9-earlier") < page.index("file-1.10-later") < page.index("file-notes-1.2-notes")
+    assert page.index("problems/1.9-earlier.html") < page.index("problems/1.10-later.html") < page.index(
+        "problems/notes-1.2-notes.html")
 
 
-def test_an_iterated_integral_ends_with_the_innermost_differential_first():
-    from harness.report.mathml import PhysicsMathMLPrinter
+# -- in a real browser -------------------------------------------------------------------------------------------
 
-    x, y, a = sp.symbols("x y a")
-    mathml = PhysicsMathMLPrinter().doprint(sp.Integral(sp.Integral(x * y, (y, 0, a - x)), (x, 0, a)))
-    assert mathml.endswith("<mo>&dd;</mo><mi>y</mi><mo>&dd;</mo><mi>x</mi></mrow>")
+def chromium_or_skip():
+    from harness.report.browser import find_chromium
+    found = find_chromium()
+    if found is None and os.geteuid() == 0 and shutil.which("apt-get"):
+        env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
+        for command in (["apt-get", "install", "-y", "-q", "chromium"], ["apt-get", "update", "-q"],
+                        ["apt-get", "install", "-y", "-q", "chromium"]):
+            try:
+                subprocess.run(command, capture_output=True, timeout=600, env=env)
+            except (OSError, subprocess.TimeoutExpired):
+                break
+            found = find_chromium()
+            if found:
+                break
+    if found is None:
+        pytest.skip("chromium is not installed and could not be installed (apt-get install chromium)")
+    return found
+
+
+VISIBLE = "[...document.querySelectorAll('#results li')].map(li => li.dataset.id)"
+COUNT = "document.getElementById('f-count').textContent"
+
+
+def wait_until(page, expression, timeout=15.0):
+    """Poll a JavaScript expression until it is true (a navigation in between is waited out)."""
+    from harness.report.browser import BrowserError
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            if page.evaluate(f"document.readyState === 'complete' && !!({expression})"):
+                return
+        except BrowserError:
+            pass
+        time.sleep(0.05)
+    raise AssertionError(f"not true after {timeout} s: {expression}; at {page.evaluate('location.href')}")
+
+
+def choose(page, select, value):
+    page.evaluate(f"(() => {{ const s = document.getElementById('{select}'); s.value = {json.dumps(value)};"
+                  f" s.dispatchEvent(new Event({json.dumps('input' if select == 'f-search' else 'change')})); }})()")
+
+
+def test_search_filters_and_permalinks_reach_every_page(report, tmp_path):
+    """Issue 12 item 3: from the index, search, filters and permalinks #<global id> reach the cards of every
+    problem page; the page loads nothing but its own files."""
+    from harness.report.browser import Browser
+    executable = chromium_or_skip()
+    index = write_html(tmp_path / "html", report).resolve()
+    site = index.parent.as_uri()
+    ids = [c["id"] for c in report["claims"]]
+    with Browser(executable, width=1000, height=900) as browser:
+        page = browser.open(index.as_uri())
+        assert page.evaluate(COUNT) == f"{len(ids)} of {len(ids)} claims", "claims.js is loaded with the page"
+        assert page.evaluate(VISIBLE) == [], "no filter: no list"
+        choose(page, "f-search", "euler-lagrange PENDULUM")  # a claim of the second page
+        assert page.evaluate(VISIBLE) == ["3.8-pendulum-as-written/euler-lagrange"]
+        since = len(browser.events)
+        page.evaluate("document.querySelector('#results a').click()")
+        browser.wait_for("Page.loadEventFired", session=page.session, since=since)
+        wait_until(page, "document.querySelector(':target')")
+        assert page.evaluate("document.querySelector(':target').id") == "3.8-pendulum-as-written/euler-lagrange"
+
+        for target in ("3.8-pendulum-as-written/long-sum", "3.7-every-verdict/eom-printed"):
+            page.navigate(f"{index.as_uri()}#{target}")  # a permalink of the index
+            wait_until(page, f"document.getElementById({json.dumps(target)})")
+            assert page.evaluate("document.querySelector(':target').id") == target
+            top = page.evaluate(f"document.getElementById({json.dumps(target)}).getBoundingClientRect().top")
+            assert 0 <= top < 900, "the card is scrolled into view"
+        page.navigate(f"{index.as_uri()}#file-3.8-pendulum-as-written")
+        wait_until(page, "location.pathname.endsWith('/problems/3.8-pendulum-as-written.html')")
+
+        page.evaluate("(() => { const f = document.querySelector('form[role=search]');"
+                      " f.querySelector('input').value = 'derivative-of-a-sum'; f.requestSubmit(); })()")
+        wait_until(page, "location.pathname.endsWith('/index.html') && document.querySelector('#results li')")
+        assert page.evaluate(VISIBLE) == ["3.8-pendulum-as-written/derivative-of-a-sum"], "a problem page's search box"
+        assert all(url.startswith(site) for url in page.requests()), page.requests()
+        assert page.console_errors() == []
+
+
+def test_filters_act_on_the_whole_run(report, tmp_path):
+    from harness.report.browser import Browser
+    executable = chromium_or_skip()
+    index = write_html(tmp_path / "html", report).resolve()
+    claims = report["claims"]
+    with Browser(executable, width=1280, height=900) as browser:
+        page = browser.open(index.as_uri())
+        page.evaluate("document.getElementById('f-mismatches').click()")
+        assert page.evaluate(VISIBLE) == [c["id"] for c in claims if not c["ok"]]
+        assert page.evaluate(COUNT) == f"4 of {len(claims)} claims"
+        page.evaluate("document.getElementById('f-mismatches').click()")
+        page.evaluate("document.getElementById('f-errata').click()")
+        assert page.evaluate(VISIBLE) == ["3.7-every-verdict/eom-printed"]
+        page.evaluate("document.getElementById('f-errata').click()")
+        for verdict in ("proved", "refuted", "conflict", "error"):
+            choose(page, "f-verdict", verdict)
+            assert page.evaluate(VISIBLE) == [c["id"] for c in claims if c["verdict"] == verdict]
+        choose(page, "f-verdict", "proved")
+        assert {i.split("/")[0] for i in page.evaluate(VISIBLE)} == {"3.7-every-verdict", "3.8-pendulum-as-written"}
+        choose(page, "f-verdict", "")
+        choose(page, "f-kind", "equations-of-motion")
+        assert page.evaluate(VISIBLE) == ["3.7-every-verdict/eom-printed", "3.7-every-verdict/eom-corrected"]
+        choose(page, "f-kind", "")
+        choose(page, "f-search", "SQRT(a^2")
+        assert page.evaluate(VISIBLE) == ["3.7-every-verdict/cas-conflict"]
+        choose(page, "f-search", "no such claim")
+        assert page.evaluate(VISIBLE) == [] and page.evaluate("document.getElementById('f-empty').hidden") is False
+        page.evaluate("document.getElementById('tile-refuted').click()")
+        assert page.evaluate(VISIBLE) == [c["id"] for c in claims if c["verdict"] == "refuted"]
+        assert page.evaluate("document.getElementById('f-search').value") == ""
+        page.evaluate("document.querySelector('#totals .tile.good').click()")  # ok
+        assert page.evaluate(VISIBLE) == [c["id"] for c in claims if c["ok"]]
+        page.screenshot(tmp_path / "index.png")
+        assert page.console_errors() == []
+    assert (tmp_path / "index.png").stat().st_size > 10_000
+
+
+def test_cards_show_the_math_as_written_in_the_browser(report, tmp_path):
+    """Issue 12 item 4: EL(L, θ) with the given L on the card, every formula laid out, a long one scrolling
+    inside its card rather than widening the page."""
+    from harness.report.browser import Browser
+    executable = chromium_or_skip()
+    write_html(tmp_path / "html", report)
+    pages = sorted((tmp_path / "html" / "problems").glob("*.html"))
+    with Browser(executable, width=1000, height=900) as browser:
+        for path in pages:
+            page = browser.open(path.resolve().as_uri())
+            sizes = page.evaluate("[...document.querySelectorAll('math')].map(m => { const r = m.getBoundingClientRect();"
+                                  " return [r.width, r.height]; })")
+            stem = path.stem
+            assert len(sizes) == sum(len(c["math"]) for c in report["claims"] if c["id"].startswith(stem + "/"))
+            assert all(w > 0 and h > 0 for w, h in sizes), "every formula is laid out"
+            assert page.evaluate("document.documentElement.scrollWidth <= innerWidth"), "no formula widens the page"
+            assert page.console_errors() == [] and page.requests() == [path.resolve().as_uri()]
+        card = "document.getElementById('3.8-pendulum-as-written/euler-lagrange')"
+        rows = page.evaluate(f"[...{card}.querySelectorAll('.math .eq')].map(e => [e.previousElementSibling.textContent,"
+                             " e.querySelector('math').textContent])")
+        assert rows == [["lhs = rhs", "EL(L,\u03b8)=ml2\u03b8\u00a8+mglsin(\u03b8)"],
+                        ["given", "L=ml2\u03b8\u02d922+mglcos(\u03b8)"]]
+        long = "document.getElementById('3.8-pendulum-as-written/long-sum').querySelector('.eq')"
+        assert page.evaluate(f"{long}.scrollWidth > {long}.clientWidth"), "the long formula scrolls in its card"
+        card_box = page.evaluate(f"{card}.getBoundingClientRect().right")
+        assert card_box <= 1000
+        page.screenshot(tmp_path / "pendulum.png")

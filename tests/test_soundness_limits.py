@@ -113,7 +113,9 @@ TIMED_OUT_CLAIM = textwrap.dedent("""
     claim = load_problem(sys.argv[1]).claims[0]
     [result] = run_claims([claim], Settings(samples=5, timeout=1.0, backends=("sympy",)))
     assert result["verdict"] == "inconclusive", result["verdict"]
-    assert result["math"] and all("mathml" not in e and len(e.get("text", "")) < 5000 for e in result["math"])
+    from harness.report.mathml import MAX_MATHML
+    assert result["math"] and all(len(e.get("mathml", "")) <= MAX_MATHML and len(e.get("text", "")) < 5000
+                                  for e in result["math"])
     print("ok")
 """)
 
@@ -131,22 +133,27 @@ RENDER = textwrap.dedent("""
     from harness.report.mathml import claim_math
     import yaml
     from harness.language.spec import build_problem
-    spec = "source: {document: t, chapter: 0, problem: x, page: 1}\\nsymbols: {x: real}\\n" \\
-        "claims: [{id: a, kind: identity, text: t, lhs: x, rhs: x}]"
-    claim = build_problem(yaml.safe_load(spec), "t.yaml").claims[0]
+    from harness.report.mathml import MAX_MATHML
+    wide = " + ".join(f"sin(x)**{i}*cos(x)/(1 + x**{i})" for i in range(150))  # as wide as the parser allows
+    spec = {"source": {"document": "t", "chapter": 0, "problem": "x", "page": 1}, "symbols": {"x": "real"},
+            "claims": [{"id": "a", "kind": "identity", "text": "t", "lhs": wide, "rhs": [wide, wide],
+                        "given": {"y": wide}, "where": [wide + " > 0"]}]}
+    claim = build_problem(spec, "t.yaml").claims[0]
     x = sp.Symbol("x")
     e = x + 1
     for _ in range(60):
         e = e * x + e  # a tree of 2**60 nodes, held in a few hundred
     claim = dataclasses.replace(claim, fields={"lhs": e, "rhs": [e, e], "steps": [e, (e, x)]}, where=[e > 0])
-    entries = claim_math(claim)
-    assert entries and all("mathml" not in e and len(e.get("text", "")) < 5000 for e in entries), entries
+    entries = claim_math(claim)  # the math as written: the parsed tree of 2**60 nodes is never walked
+    assert entries and all(len(e.get("mathml", "")) <= MAX_MATHML and len(e.get("text", "")) < 5000
+                           for e in entries), entries
     print("ok")
 """)
 
 
 def test_claim_math_is_bounded_for_huge_trees():
-    """Issue 10 item 12: claim_math falls back to bounded text for a huge expression tree, in every shape
-    of field (equation, list, tuple, condition), without printing the whole tree."""
+    """Issue 10 item 12: claim_math prints the spec's own text, bounded (MathML or a plain-text fallback),
+    for the widest expressions the parser accepts in every place (a field, a list, a given, a condition),
+    and never walks the parsed tree (here one of 2**60 nodes)."""
     result = bounded([sys.executable, "-c", RENDER])
     assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr[-2000:]

@@ -20,7 +20,7 @@ from harness import cli
 from harness.language.errors import SpecError
 from harness.report import annotations, render_html, write_html
 from harness.report import json_report as reports
-from harness.report.html import safe_mathml
+from harness.report.html import report_files, safe_mathml
 
 ROOT = Path(__file__).parent.parent
 HOSTILE = Path(__file__).parent / "hostile" / "reports"
@@ -228,40 +228,66 @@ def test_the_sanitizer_rebuilds_the_markup_from_the_tree():
         markup = safe_mathml(hidden)
         assert markup is not None and "<img" not in markup, markup
     assert safe_mathml('<math xmlns:h="http://www.w3.org/1999/xhtml"><h:mi>x</h:mi></math>') is None
-    html = render_html(saved("mathml-bypass.json"))
-    assert "onerror" not in html and "<img" not in html
+    files = dict(report_files(saved("mathml-bypass.json")))  # the index, claims.js and the problem pages
+    assert rebuilt in files["problems/mismatch.html"], "the page shows the rebuilt formula"
+    for name, text in files.items():
+        assert "onerror" not in text and "<img" not in text, name
+
+
+def _policy(html):
+    return re.search(r'http-equiv="Content-Security-Policy" content="([^"]*)"', html).group(1)
 
 
 def test_the_policy_allows_the_page_script_by_its_hash_only():
-    """Issue 10 item 19: script-src has no 'unsafe-inline': it names the hash of the page's own script."""
-    html = render_html(saved("valid.json"))
-    policy = re.search(r'http-equiv="Content-Security-Policy" content="([^"]*)"', html).group(1)
+    """Issue 10 item 19: script-src has no 'unsafe-inline': it names the hash of the page's own script, and
+    'strict-dynamic', so that the script may load claims.js (a script it creates; markup that would load one,
+    an injected <script src>, is ignored); base-uri 'none', so that no injected <base> moves what it loads.
+    A problem page runs no script at all."""
+    files = dict(report_files(saved("valid.json")))
+    html = files["index.html"]
+    assert html == render_html(saved("valid.json"))
+    policy = _policy(html)
     script_src = re.search(r"script-src ([^;]*)", policy).group(1).split()
-    assert "'unsafe-inline'" not in script_src and len(script_src) == 1
+    assert "'unsafe-inline'" not in script_src and "'self'" not in script_src and len(script_src) == 2
+    assert "base-uri 'none'" in policy and "default-src 'none'" in policy
+    assert html.count("<script") == 1
     script = re.search(r"<script>(.*?)</script>", html, re.S).group(1)
     digest = base64.b64encode(hashlib.sha256(script.encode()).digest()).decode()
-    assert script_src == [f"'sha256-{digest}'"]
+    assert script_src == [f"'sha256-{digest}'", "'strict-dynamic'"]
+    assert 'script.src = "claims.js"' in script, "what the script loads is fixed, not read from the page"
+    page = files["problems/mismatch.html"]
+    assert "script-src 'none'" in _policy(page) and "base-uri 'none'" in _policy(page) and "<script" not in page
+
+
+INJECTED = ("<img src=x onerror=\"window.__pwned=1;document.title='pwned'\">"
+            "<script>window.__pwned=2</script><script src=\"evil.js\"></script><base href=\"https://example.invalid/\">")
 
 
 def test_no_injected_handler_runs_in_chromium(tmp_path):
     """Issue 10 item 19: in Chromium, the handler of the sanitizer bypass does not run, nor does an inline
-    handler that got into the page by any other way (the policy blocks it); the page's own script runs."""
+    handler, an inline script or a script file that got into a page by any other way (the policy blocks them);
+    the index's own script runs, and loads claims.js."""
     from harness.report.browser import Browser, find_chromium
     executable = find_chromium()
     if executable is None:
         pytest.skip("chromium is not installed")
-    page_path = write_html(tmp_path / "bypass", saved("mathml-bypass.json"))
-    injected = tmp_path / "injected" / "index.html"
-    injected.parent.mkdir()
-    injected.write_text(render_html(saved("valid.json")).replace(
-        "<main>", "<main><img src=x onerror=\"window.__pwned=1;document.title='pwned'\">", 1), encoding="utf-8")
+    bypass = write_html(tmp_path / "bypass", saved("mathml-bypass.json")).parent
+    injected = write_html(tmp_path / "injected", saved("valid.json")).parent
+    (injected / "evil.js").write_text("window.__pwned = 3; document.title = 'pwned';\n")
+    (injected / "problems" / "evil.js").write_text("window.__pwned = 4;\n")
+    for name, mark in (("index.html", '<section class="overview" id="search">'), ("problems/mismatch.html", "<main>")):
+        text = (injected / name).read_text(encoding="utf-8")
+        assert mark in text
+        (injected / name).write_text(text.replace(mark, mark + INJECTED, 1), encoding="utf-8")
     with Browser(executable) as browser:
-        for path in (page_path, injected):
-            page = browser.open(path.resolve().as_uri())
-            page.evaluate("new Promise(r => setTimeout(r, 300))")  # time for the image to fail and its handler
-            assert page.evaluate("window.__pwned") is None and page.evaluate("document.title") != "pwned", path
-            page.evaluate("document.getElementById('f-mismatches').click()")  # the page's own script works
+        for site in (bypass, injected):
+            for name in ("problems/mismatch.html", "index.html"):
+                page = browser.open((site / name).resolve().as_uri())
+                page.evaluate("new Promise(r => setTimeout(r, 300))")  # time for the image to fail and its handler
+                assert page.evaluate("window.__pwned") is None and page.evaluate("document.title") != "pwned", (site, name)
+            page.evaluate("document.getElementById('f-mismatches').click()")  # the index's own script works
             assert page.evaluate("document.getElementById('f-count').textContent") == "1 of 2 claims"
+            assert page.evaluate("document.querySelector('#results a').href").startswith(site.resolve().as_uri())
 
 
 # -- item 20 -------------------------------------------------------------------------------------------------------

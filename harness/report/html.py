@@ -1,13 +1,22 @@
-"""Render a JSON report (the dict that harness.report.json_report.json_report makes) as one HTML page."""
+"""Render a JSON report (the dict that harness.report.json_report.json_report makes) as HTML pages.
+
+The index (index.html: totals, chart, lists of conflicts, mismatches and errata, the table of problems, and a
+search with filters over the whole run) stays small however many claims there are: the cards are on one page
+per problem file (problems/<file stem>.html), and what the search needs of every claim is in claims.js, which
+the index loads. index.html#<global id> opens that claim's card on its page.
+"""
 
 from __future__ import annotations
 
 import base64
+import functools
 import hashlib
+import json
 import re
 import xml.etree.ElementTree as ET
 from collections import Counter
-from pathlib import Path
+from pathlib import Path, PurePosixPath
+from urllib.parse import quote
 
 import jinja2
 from markupsafe import Markup, escape
@@ -71,6 +80,7 @@ def _mathml_markup(element, top=False):
     return f"<{tag}{opening}>{inner}</{tag}>"
 
 
+@functools.lru_cache(maxsize=1)
 def _environment():
     env = jinja2.Environment(loader=jinja2.PackageLoader("harness.report", "templates"),
                              autoescape=jinja2.select_autoescape(["html", "j2"], default=True),
@@ -168,27 +178,48 @@ def _counterexample(example):
             "component": example.get("component"), "functions": example.get("functions") or []}
 
 
-def _card(claim, corrected_by):
+def _dimensions(claim):
+    """The dimension check's outcome as the card says it, or None (no dimensions declared; an older report)."""
+    found = claim.get("dimensions")
+    if not isinstance(found, dict):
+        return None
+    consistent = bool(found.get("consistent"))
+    detail = found.get("detail")
+    text = "consistent" if consistent else "inconsistent" + (f": {detail}" if detail else "")
+    return {"consistent": consistent, "text": text}
+
+
+def _claim_link(claim_id, stem):
+    """A link to a claim's card from the page of `stem`: an anchor on that page, else through the index."""
+    on_page = claim_id.split("/", 1)[0] == stem
+    return {"id": claim_id, "href": ("#" if on_page else "../index.html#") + quote(claim_id, safe="/")}
+
+
+def _card(claim, corrected_by, stem):
     verdict = claim.get("verdict", "error")
-    source = claim.get("source") or {}
     steps = []
     for index, part in enumerate(claim.get("steps") or []):
         steps.append({"label": part.get("label", ""), "verdict": part.get("verdict", ""), "detail": part.get("detail", ""),
                       "backends": [f"{_backend_label(i)}, {_seconds(i.get('seconds'))}" for i in part.get("symbolic") or []],
                       "samples": part.get("valid_samples"), "failing": index == claim.get("failing_step"),
                       "counterexample": _counterexample(part.get("counterexample"))})
-    erratum = bool(claim.get("erratum")) or not claim.get("expect", True)
+    erratum = _is_erratum(claim)
     return {
-        "id": claim["id"], "file": claim.get("file", ""), "kind": claim.get("kind", ""), "verdict": verdict,
+        "id": claim["id"], "kind": claim.get("kind", ""), "verdict": verdict,
         "ok": bool(claim.get("ok")), "expect": claim.get("expect", True), "text": claim.get("text", ""),
         "note": claim.get("note"), "erratum": claim.get("erratum"), "is_erratum": erratum,
         "erratum_confirmed": erratum and bool(claim.get("ok")),
-        "corrects": claim.get("corrects"), "corrected_by": corrected_by.get(claim["id"], []),
-        "detail": claim.get("detail", ""), "seconds": claim.get("seconds"), "page": source.get("page"),
-        "math": _math_entries(claim), "steps": steps, "multi_step": len(steps) > 1,
+        "corrects": _claim_link(claim["corrects"], stem) if claim.get("corrects") else None,
+        "corrected_by": [_claim_link(other, stem) for other in corrected_by.get(claim["id"], [])],
+        "detail": claim.get("detail", ""), "seconds": claim.get("seconds"), "page": (claim.get("source") or {}).get("page"),
+        "math": _math_entries(claim), "steps": steps, "multi_step": len(steps) > 1, "dimensions": _dimensions(claim),
         "backends": _backends(claim), "samples": sum((p.get("valid_samples") or 0) for p in claim.get("steps") or []),
         "counterexample": _counterexample(claim.get("counterexample"))
     }
+
+
+def _is_erratum(claim):
+    return bool(claim.get("erratum")) or not claim.get("expect", True)
 
 
 def _chart(chapters, width=720):
@@ -236,9 +267,8 @@ def _natural(text):
     return [(0, int(part)) if part.isdecimal() else (1, part) for part in re.split(r"(\d+)", text)]  # '²' is no int
 
 
-def context(report):
-    claims = report.get("claims") or []
-    run = report.get("run") or {}
+def _summary(report, claims):
+    """The run's totals: the report's own, any missing one counted from the claims."""
     summary = dict(report.get("summary") or {})
     counts = _counts(claims)
     for verdict in VERDICTS:
@@ -247,67 +277,168 @@ def context(report):
     summary.setdefault("ok", sum(bool(c.get("ok")) for c in claims))
     summary.setdefault("mismatches", summary["total"] - summary["ok"])
     summary.setdefault("errata_confirmed", sum(1 for c in claims if not c.get("expect", True) and c.get("ok")))
+    return summary
+
+
+def _page_names(stems):
+    """Each problem's page, problems/<file stem>.html; a stem that is no plain file name (a saved report is
+    data from anywhere) is made one, with a digest of it so that two such stems never share a page."""
+    names, taken = {}, set()
+    for stem in stems:
+        name = re.sub(r"[^A-Za-z0-9._-]", "_", stem)[:100]
+        if name != stem or name.startswith(".") or name.lower() in taken:  # lower: case-blind file systems
+            name = f"_{name}-{hashlib.sha256(stem.encode('utf-8', 'surrogatepass')).hexdigest()[:12]}"
+        taken.add(name.lower())
+        names[stem] = f"problems/{name}.html"
+    return names
+
+
+def _problems(claims):
+    """The claims by problem file (the file stem, which starts each global id), in natural order."""
+    problems = {}
+    for claim in claims:
+        stem = claim["id"].split("/", 1)[0]
+        if stem not in problems:
+            source = claim.get("source") or {}
+            problems[stem] = {"stem": stem, "file": claim.get("file") or stem, "source": source,
+                              "title": claim.get("title") or "", "label": str(source.get("problem", stem)), "claims": []}
+        problems[stem]["claims"].append(claim)
+    ordered = sorted(problems.values(), key=lambda p: (_chapter_key(p["source"]), _natural(p["stem"])))
+    pages = _page_names(p["stem"] for p in ordered)
+    for problem in ordered:
+        problem.update(counts=_counts(problem["claims"]), mismatches=sum(1 for c in problem["claims"] if not c.get("ok")),
+                       anchor="file-" + problem["stem"], href=pages[problem["stem"]])
+    return ordered
+
+
+def _chapters(problems):
+    chapters = {}
+    for problem in problems:
+        source = problem["source"]
+        label = f"{source.get('document', '')} ch. {source.get('chapter', '?')}"
+        chapter = chapters.setdefault(_chapter_key(source), {"label": label, "counts": {v: 0 for v in VERDICTS}})
+        for verdict in VERDICTS:
+            chapter["counts"][verdict] += problem["counts"][verdict]
+    return [chapters[k] for k in sorted(chapters)]
+
+
+MAX_LISTED = 1000  # claims in each list of the index; the filters reach the others
+
+
+def _lists(claims, pages):
+    """The index's lists of claims to look at: conflicts, mismatches, errata (each row linking to its card)."""
+    lists = []
+    for anchor, heading, selected, column, shown in (
+            ("conflict-list", "Conflicts", [c for c in claims if c.get("verdict") == "conflict"], "statement", "text"),
+            ("mismatches", "Mismatches", [c for c in claims if not c.get("ok")], "statement", "text"),
+            ("errata", "Errata", [c for c in claims if _is_erratum(c)], "erratum", "erratum")):
+        rows = [{"id": c["id"], "href": _card_href(pages, c["id"]), "verdict": c.get("verdict", "error"),
+                 "ok": bool(c.get("ok")), "is_erratum": _is_erratum(c), "shown": c.get(shown) or c.get("text", "")}
+                for c in selected[:MAX_LISTED]]
+        lists.append({"anchor": anchor, "title": heading, "column": column, "rows": rows, "total": len(selected),
+                      "more": max(0, len(selected) - MAX_LISTED)})
+    return lists
+
+
+def _card_href(pages, claim_id):
+    """The link from the index to a claim's card: its page, at the claim's anchor."""
+    return f"{pages[claim_id.split('/', 1)[0]]}#{quote(claim_id, safe='/')}"
+
+
+def claims_script(claims, problems) -> str:
+    """claims.js: what the index's search and filters need of every claim (in the order of the pages), as
+    compact JSON in a script."""
+    page_of = {p["stem"]: i for i, p in enumerate(problems)}
+    kinds = sorted({c.get("kind", "") for c in claims})
+    verdict_of, kind_of = {v: i for i, v in enumerate(VERDICTS)}, {k: i for i, k in enumerate(kinds)}
+    rows = [[c["id"], page_of[c["id"].split("/", 1)[0]], verdict_of.get(c.get("verdict"), verdict_of["error"]),
+             kind_of[c.get("kind", "")], bool(c.get("ok")) | _is_erratum(c) << 1, c.get("text") or "",
+             " ".join(filter(None, (c.get("note"), c.get("erratum"))))] for p in problems for c in p["claims"]]
+    index = {"verdicts": VERDICTS, "kinds": kinds, "pages": [[p["href"], f"{p['label']} {p['title']}"] for p in problems],
+             "claims": rows}
+    # ensure_ascii: every character beyond ASCII (a lone surrogate, U+2028) is a JSON escape, valid JavaScript
+    return "window.claimcheckClaims = " + json.dumps(index, ensure_ascii=True, separators=(",", ":")) + ";\n"
+
+
+def _common(report):
+    """What every page shows of the run."""
+    return {"title": "claimcheck report", "verdicts": VERDICTS, "colors": COLORS, "report_version": report.get("version")}
+
+
+def context(report, claims=None, problems=None):
+    """The index page's values (claims and problems: the report's, when already at hand)."""
+    if claims is None:
+        claims = report.get("claims") or []
+    if problems is None:
+        problems = _problems(claims)
+    run, summary = report.get("run") or {}, _summary(report, claims)
+    versions = run.get("versions") or {}
+    return {
+        **_common(report), "summary": summary, "run": run,
+        "versions": [(label, versions[key]) for key, label in VERSION_KEYS if versions.get(key)]
+        + [(key, value) for key, value in versions.items() if key not in dict(VERSION_KEYS)],
+        "problems": problems, "chart": _chart(_chapters(problems)), "rates": _rates(claims, summary),
+        "lists": _lists(claims, {p["stem"]: p["href"] for p in problems}),
+        "kinds": sorted({c.get("kind", "") for c in claims}),
+    }
+
+
+@functools.lru_cache(maxsize=1)
+def _index_script():
+    return _environment().get_template("index.js.j2").render()
+
+
+def _render(template, values, script=None):
+    """A page. Its Content-Security-Policy lets one script run: the page's own, by its hash (no 'unsafe-inline':
+    nothing injected, an inline event handler above all, can run), and what that script loads (claims.js),
+    by 'strict-dynamic'. A page without a script runs none."""
+    source = "'none'"
+    if script is not None:
+        digest = base64.b64encode(hashlib.sha256(script.encode("utf-8")).digest()).decode("ascii")
+        source = f"'sha256-{digest}' 'strict-dynamic'"
+    return _environment().get_template(template).render(**values, script=Markup(script or ""),
+                                                         script_source=Markup(source))
+
+
+def render_html(report) -> str:
+    """The index page, as a string."""
+    return _render("index.html.j2", context(report), _index_script())
+
+
+def report_files(report):
+    """(path, text) of every file of the report, the index last: problems/<stem>.html, claims.js, index.html."""
+    claims = report.get("claims") or []
+    problems = _problems(claims)
     corrected_by = {}
     for claim in claims:
         if claim.get("corrects"):
             corrected_by.setdefault(claim["corrects"], []).append(claim["id"])
-    problems = {}
-    for claim in claims:
-        key = claim.get("file") or claim["id"].split("/", 1)[0]
-        if key not in problems:
-            source = claim.get("source") or {}
-            problems[key] = {"file": key, "stem": claim["id"].split("/", 1)[0], "source": source,
-                             "title": claim.get("title") or "", "cards": []}
-        problems[key]["cards"].append(_card(claim, corrected_by))
-    problem_list = sorted(problems.values(), key=lambda p: (_chapter_key(p["source"]), _natural(p["stem"])))
-    for problem in problem_list:
-        problem["counts"] = {v: sum(1 for c in problem["cards"] if c["verdict"] == v) for v in VERDICTS}
-        problem["mismatches"] = sum(1 for c in problem["cards"] if not c["ok"])
-        problem["anchor"] = "file-" + problem["stem"]
-    chapters = {}
-    for problem in problem_list:
-        source = problem["source"]
-        key = _chapter_key(source)
-        label = f"{source.get('document', '')} ch. {source.get('chapter', '?')}"
-        chapter = chapters.setdefault(key, {"label": label, "counts": {v: 0 for v in VERDICTS}})
-        for verdict in VERDICTS:
-            chapter["counts"][verdict] += problem["counts"][verdict]
-    chapter_list = [chapters[k] for k in sorted(chapters)]
-    versions = run.get("versions") or {}
-    return {
-        "title": "claimcheck report",
-        "summary": summary, "verdicts": VERDICTS, "colors": COLORS, "run": run,
-        "versions": [(label, versions[key]) for key, label in VERSION_KEYS if versions.get(key)]
-        + [(key, value) for key, value in versions.items() if key not in dict(VERSION_KEYS)],
-        "problems": problem_list, "chart": _chart(chapter_list), "chapters": chapter_list,
-        "rates": _rates(claims, summary),
-        "kinds": sorted({c.get("kind", "") for c in claims}),
-        "report_version": report.get("version"),
-    }
+    for i, problem in enumerate(problems):
+        cards = [_card(c, corrected_by, problem["stem"]) for c in problem["claims"]]
+        values = {**_common(report), "p": {**problem, "cards": cards},
+                  "previous": _neighbour(problems, i - 1), "next": _neighbour(problems, i + 1)}
+        yield problem["href"], _render("problem.html.j2", values)
+    yield "claims.js", claims_script(claims, problems)
+    yield "index.html", _render("index.html.j2", context(report, claims, problems), _index_script())
 
 
-# The page's Content-Security-Policy allows one script: the page's own, by its hash (no 'unsafe-inline', so that
-# nothing injected, an inline event handler above all, can run). The hash is computed from the rendered page.
-_SCRIPT_SOURCE = "'sha256-of-the-page-script'"
-
-
-def render_html(report) -> str:
-    """The page as a string."""
-    page = _environment().get_template("report.html.j2").render(**context(report),
-                                                                script_source=Markup(_SCRIPT_SOURCE))
-    start = page.rindex("<script>") + len("<script>")  # the last one: after it comes no data of the report
-    script = page[start:page.index("</script>", start)]
-    digest = base64.b64encode(hashlib.sha256(script.encode("utf-8", "surrogatepass")).digest()).decode("ascii")
-    return page.replace(_SCRIPT_SOURCE, f"'sha256-{digest}'", 1)  # the first one: the policy, before any data
+def _neighbour(problems, i):
+    """The link from a problem page to the i-th page (a file beside it), or None."""
+    if not 0 <= i < len(problems):
+        return None
+    return {"href": PurePosixPath(problems[i]["href"]).name, "label": problems[i]["label"]}
 
 
 def write_html(directory, report) -> Path:
-    """Write DIRECTORY/index.html; returns its path."""
+    """Write the report's pages into DIRECTORY (index.html, claims.js, problems/); returns the index's path.
+
+    Each file is written whole or not at all, the index last, so that it never links to a page not written yet.
+    """
     directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
-    path = directory / "index.html"
-    write_atomic(path, render_html(report).encode("utf-8", "backslashreplace"))  # a lone surrogate as \udXXX
-    return path
+    (directory / "problems").mkdir(parents=True, exist_ok=True)
+    for name, text in report_files(report):
+        write_atomic(directory / name, text.encode("utf-8", "backslashreplace"))  # a lone surrogate as \udXXX
+    return directory / "index.html"
 
 
-__all__ = ["render_html", "write_html", "context", "safe_mathml"]
+__all__ = ["render_html", "write_html", "report_files", "claims_script", "context", "safe_mathml"]

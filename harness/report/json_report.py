@@ -128,6 +128,8 @@ _MATH = {"type": "object", "properties": {
     "label": _TEXT, "field": _TEXT, "index": {"type": ["integer", "null"], "minimum": 0, "maximum": 10 ** 15},
     "key": _OPTIONAL_TEXT, "mathml": _OPTIONAL_TEXT, "text": _OPTIONAL_TEXT, "error": _OPTIONAL_TEXT,
     "tex": _OPTIONAL_TEXT}}
+_DIMENSIONS = {"type": ["object", "null"], "required": ["consistent"],  # null: the file declares no dimensions
+               "properties": {"consistent": {"type": "boolean"}, "detail": _OPTIONAL_TEXT}}
 _SOURCE = {"type": "object", "required": ["document", "chapter", "problem", "page"],
            "properties": {key: _SCALAR for key in ("document", "chapter", "problem", "page")}}
 _CLAIM = {"type": "object", "required": ["id", "file", "kind", "expect", "verdict", "ok", "source", "text", "detail"],
@@ -140,7 +142,8 @@ _CLAIM = {"type": "object", "required": ["id", "file", "kind", "expect", "verdic
               "failing_step": {"type": ["integer", "null"], "minimum": 0, "maximum": 10 ** 15},
               "proved_alone": {"type": ["object", "null"], "additionalProperties": {"type": "boolean"}},
               "counterexample": _EXAMPLE, "detail": _TEXT, "seconds": _SECONDS,
-              "math": {"type": ["array", "null"], "items": _MATH}, "cached": {"type": "boolean"}}}
+              "math": {"type": ["array", "null"], "items": _MATH}, "cached": {"type": "boolean"},
+              "dimensions": _DIMENSIONS}}
 _RUN = {"type": "object", "required": ["seed", "samples", "timeout", "seconds"], "properties": {
     "seed": _SCALAR, "samples": _SCALAR, "timeout": _SCALAR, "seconds": _SECONDS, "notice": _OPTIONAL_TEXT,
     "backends": {"type": "array", "items": _TEXT}, "unchecked_statements": _SCALAR,
