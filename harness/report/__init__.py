@@ -1,9 +1,9 @@
-"""The HTML report: one self-contained page (inline CSS, JS and SVG; math as MathML) from a JSON report.
+"""The HTML report, a folder of static pages (inline CSS and SVG; math as MathML), from a JSON report.
 
     from harness.report import write_html
-    write_html("reports/html", report)          # writes reports/html/index.html
+    write_html("reports/html", report)  # index.html, claims.js (the search index), problems/<stem>.html
 
-The page works offline: it loads nothing, from the network or from disk.
+It works offline, from file:// too: the index loads only its claims.js beside it, nothing from the network.
 """
 
 from harness.report.github import annotations
