@@ -72,7 +72,12 @@ def dimensions(claim, d):
         d.relation(f"{claim.fields['small']} -> at", d.named(claim.fields["small"]), claim.fields["at"])
 
 
-@kind("approximation", validate=validate, dimensions=dimensions,
+def equalities(claim):
+    """An approximation whose two sides are one expression approximates nothing."""
+    return [("lhs", "rhs")]
+
+
+@kind("approximation", validate=validate, dimensions=dimensions, equalities=equalities,
       fields={"lhs": Expr("the exact expression"),
               "rhs": Expr("its approximation"),
               "small": SmallName("the small parameter: a declared real symbol or coordinate"),

@@ -16,8 +16,13 @@ def dimensions(claim, d):
         d.pairs(f"step {i + 1} = step {i + 2}", steps[i], steps[i + 1])
 
 
+def equalities(claim):
+    """Each step and the next."""
+    return [(("steps", i), ("steps", i + 1)) for i in range(len(claim.fields["steps"]) - 1)]
+
+
 @kind("derivation", fields={"steps": ExprList("expressions, each claimed equal to the next")}, validate=validate,
-      dimensions=dimensions)
+      dimensions=dimensions, equalities=equalities)
 def check(claim, engine):
     """A chain of equalities: a verdict per step; the claim fails at its first step that does not hold."""
     steps = claim.fields["steps"]

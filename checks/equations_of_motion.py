@@ -116,8 +116,7 @@ def check(claim, engine):
             if nonzero.verdict.value not in ("proved", "numeric"):
                 part = nonzero
             else:
-                factor = _factor(engine, C, E)
-                part.detail += f"; factor {factor}" if factor else ""
+                part.detail += _factor_detail(_factor(engine, C, E), table)
         parts.append(part)
     return Outcome.of_parts(parts, what="equation")
 
@@ -133,7 +132,22 @@ def _factor(engine, C, E):
     """The factor C/E, when SymPy can cancel it quickly; only for the report."""
     try:
         with time_limit(2.0):
-            factor = sp.cancel(sp.together(engine.jet(C) / engine.jet(E)))
+            return sp.cancel(sp.together(engine.jet(C) / engine.jet(E)))
     except (StrategyTimeout, Exception):
         return None
-    return str(factor) if len(str(factor)) < 80 else None
+
+
+def _factor_detail(factor, table):
+    """The factor, for the report; and, when it depends on a coordinate or a velocity, what that admits.
+
+    Such a factor is accepted (Goldstein multiplies an equation through by r or sin theta), but the
+    claimed equation then also holds where the factor vanishes (r = 0, a fixed sin theta = 0), where the
+    Euler-Lagrange equation need not: a spurious solution, which the detail names."""
+    if factor is None:
+        return ""
+    shown = f" {factor}" if len(str(factor)) < 80 else ""
+    moving = sorted({str(s) for s in factor.free_symbols if s in table.jet})
+    if not moving:
+        return f"; factor{shown}" if shown else ""
+    return (f"; factor{shown}, which depends on {', '.join(moving)}: the claimed equation also holds where "
+            "the factor vanishes, a spurious solution that the Euler-Lagrange equation does not have")

@@ -6,8 +6,13 @@ def dimensions(claim, d):
     d.pairs("lhs = rhs", claim.fields["lhs"], claim.fields["rhs"])
 
 
-@kind("identity", dimensions=dimensions, fields={"lhs": ExprArray("left-hand side: scalar, vector or matrix"),
-                          "rhs": ExprArray("right-hand side, of the same shape")})
+def equalities(claim):
+    return [("lhs", "rhs")]
+
+
+@kind("identity", dimensions=dimensions, equalities=equalities,
+      fields={"lhs": ExprArray("left-hand side: scalar, vector or matrix"),
+              "rhs": ExprArray("right-hand side, of the same shape")})
 def check(claim, engine):
     """lhs = rhs for every value of the symbols (scalars, or vectors and matrices entry by entry)."""
     return engine.compare([Comparison("lhs = rhs", pairs_of(claim.fields["lhs"], claim.fields["rhs"]))])

@@ -99,7 +99,11 @@ def dimensions(claim, d):
     d.relation("lhs = rhs", claim.fields["lhs"], claim.fields["rhs"])
 
 
-@kind("tensor-identity", local_names=index_symbols, validate=analyse, dimensions=dimensions,
+def equalities(claim):
+    return [("lhs", "rhs")]
+
+
+@kind("tensor-identity", local_names=index_symbols, validate=analyse, dimensions=dimensions, equalities=equalities,
       fields={"indices": Names("the index names used in lhs and rhs"),
               "dim": Integer("the dimension the indices run over (default 3)", required=False, default=3),
               "lhs": Expr("left-hand side, with eps(...) and delta(i, j); repeated indices are summed"),

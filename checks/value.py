@@ -14,10 +14,15 @@ def dimensions(claim, d):
         d.relation("expr", expr)
 
 
-@kind("value", dimensions=dimensions, fields={"expr": Expr("the expression whose value is claimed; every symbol fixed by 'given'"),
-                       "value": Expr("the claimed value"),
-                       "tolerance": Number("relative tolerance (default 1e-9)", required=False),
-                       "abs_tolerance": Number("absolute tolerance, instead of a relative one", required=False)})
+def equalities(claim):
+    return [("expr", "value")]
+
+
+@kind("value", dimensions=dimensions, equalities=equalities,
+      fields={"expr": Expr("the expression whose value is claimed; every symbol fixed by 'given'"),
+              "value": Expr("the claimed value"),
+              "tolerance": Number("relative tolerance (default 1e-9)", required=False),
+              "abs_tolerance": Number("absolute tolerance, instead of a relative one", required=False)})
 def check(claim, engine):
     """A numeric answer: expr evaluated at 50 digits is within the tolerance of the claimed value."""
     f = claim.fields

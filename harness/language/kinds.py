@@ -24,6 +24,12 @@ What a kind declares (the arguments of @kind):
                DimensionError naming the two that disagree. d.of(expr) is a dimension, d.named(name) a
                declared one, d.declare(symbol, dimension) binds a kind's own name (a multiplier).
                A kind without it has its expressions checked one by one only.
+  equalities   (claim) -> [(a, b), ...]: the pairs of fields the claim asserts equal, each a field name
+               or (field name, index) for an item of a list field (("steps", 0), ("steps", 1)). A claim
+               all of whose pairs are the same expression as written, or once its `given` names are
+               substituted, checks nothing: `claimcheck lint` warns, `lint --strict` fails
+               (harness/language/vacuity.py reads the pairs' written values). It must be cheap: it names
+               fields, it computes nothing. A kind without it is never said to check nothing.
 
 What its check receives:
   claim        a harness.language.spec.Claim whose fields are parsed and whose derivatives are carried out.
@@ -100,16 +106,17 @@ class Kind:
     needs: tuple = ()
     validate: Callable | None = None
     dimensions: Callable | None = None
+    equalities: Callable | None = None
 
 
-def kind(name, *, fields, local_names=None, needs=(), validate=None, dimensions=None):
+def kind(name, *, fields, local_names=None, needs=(), validate=None, dimensions=None, equalities=None):
     """Register the decorated function as the check of claims of this kind."""
 
     def register(check):
         if name in KINDS:
             raise RuntimeError(f"claim kind {name!r} registered twice")
         KINDS[name] = Kind(name, check, fields, (check.__doc__ or "").strip().splitlines()[0], local_names,
-                           tuple(needs), validate, dimensions)
+                           tuple(needs), validate, dimensions, equalities)
         return check
 
     return register

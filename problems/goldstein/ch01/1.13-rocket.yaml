@@ -65,13 +65,17 @@ claims:
     small: me
     order: 0
   - id: rearranged
-    kind: derivation
+    kind: approximation
     text: "with me << mf: v = v' ln(mf/me) - 60 g mf/mf, so (v + 60 g)/v' = ln(mf/me) and exp[(v + 60 g)/v'] = mf/me"
-    note: "x stands for mf/me; each line is the approximated equation v = v' ln x - 60 g solved differently."
-    given: {v: "vp*log(x) - 60*g*x/x"}
-    steps:
-      - "(v + 60*g)/vp"
-      - "log(x)"
+    note: >-
+      Checked from the exact burn-out velocity of integrated, v = v' ln((me + mf)/me) - 60 g mf/(me + mf), not from
+      the approximated line itself: (v + 60 g)/v' approximates ln(mf/me) to order 0 in me (me << mf, mf fixed), as
+      in empty-mass-neglected. The exponential form is ratio-exponential.
+    given: {v: "vp*log((me + mf)/me) - 60*g*mf/(me + mf)"}
+    lhs: "(v + 60*g)/vp"
+    rhs: "log(mf/me)"
+    small: me
+    order: 0
   - id: ratio-exponential
     kind: identity
     text: "exp[(v + 60 g)/v'] = mf/me"

@@ -6,7 +6,6 @@ symbols:
   l: {positive: true, dimension: L}
   a: {positive: true, dimension: L}
   M: {positive: true, dimension: M}
-  v: {real: true, dimension: "L/T"}
   psi: {real: true, dimension: 1}
   theta: {real: true, dimension: 1}
   phi: {real: true, dimension: 1}
@@ -26,12 +25,21 @@ claims:
       - "(2*m)*(a*psi_dot)**2/2"
       - "m*a**2*psi_dot**2"
   - id: t2-about-center
-    kind: identity
+    kind: derivation
     text: "T2 = (1/2) M v^2 = m v^2"
-    note: "M = 2m, the total mass; v is the speed of each mass relative to the center of mass."
-    given: {M: "2*m"}
-    lhs: "M*v**2/2"
-    rhs: "m*v**2"
+    note: >-
+      M = 2m, the total mass; v is the speed of each mass relative to the center of mass. The first step is
+      checked from the positions of the two masses relative to the center, +-(l/2)(sin theta cos phi,
+      sin theta sin phi, cos theta) (the x, y, z below): their kinetic energies about the center add up to
+      (1/2) M v^2, v^2 the squared speed of either.
+    given:
+      R: "[l/2*sin(theta)*cos(phi), l/2*sin(theta)*sin(phi), l/2*cos(theta)]"
+      v2: "dot(Dt(R), Dt(R))"
+      M: "2*m"
+    steps:
+      - "m*dot(Dt(R), Dt(R))/2 + m*dot(Dt(-R), Dt(-R))/2"
+      - "M*v2/2"
+      - "m*v2"
   - id: x-at-theta-90-phi-0
     kind: identity
     text: "If theta = 90 deg and phi = 0 deg then x = l/2, so x = (l/2) sin(theta) cos(phi)"
@@ -123,11 +131,15 @@ claims:
   - id: kinetic-energy
     kind: identity
     text: "T = T1 + T2 = m a^2 psi'^2 + (m l^2/4)(theta'^2 + sin^2(theta) phi'^2)"
-    note: "T1 + T2 with T1 = m a^2 psi'^2, T2 = m v^2 and the v^2 above."
+    note: >-
+      T1 + T2 as the text splits T: T1 the kinetic energy of the total mass 2m at the center (a cos psi,
+      a sin psi, 0), T2 that of the two masses about the center, at +-R = +-(l/2)(sin theta cos phi,
+      sin theta sin phi, cos theta); each from its position.
     given:
-      T1: "m*a**2*psi_dot**2"
-      v2: "l**2/4*(theta_dot**2 + sin(theta)**2*phi_dot**2)"
-      T2: "m*v2"
+      C: "[a*cos(psi), a*sin(psi), 0]"
+      R: "[l/2*sin(theta)*cos(phi), l/2*sin(theta)*sin(phi), l/2*cos(theta)]"
+      T1: "(2*m)*dot(Dt(C), Dt(C))/2"
+      T2: "m*dot(Dt(R), Dt(R))/2 + m*dot(Dt(-R), Dt(-R))/2"
     lhs: "T1 + T2"
     rhs: "m*a**2*psi_dot**2 + m*l**2/4*(theta_dot**2 + sin(theta)**2*phi_dot**2)"
   - id: kinetic-energy-first-principles

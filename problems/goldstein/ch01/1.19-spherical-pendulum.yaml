@@ -20,8 +20,12 @@ claims:
   - id: potential-energy
     kind: identity
     text: "V = m g l cos theta (the height of the mass times m g)"
-    lhs: "m*g*l*cos(theta)"
-    rhs: "m*g*(l*cos(theta))"
+    note: >-
+      First-principles check: V is the potential of the weight (0, 0, -m g) on the mass at the position of
+      kinetic-energy: -dV/dt is the weight's power, F . r'.
+    given: {V: "m*g*l*cos(theta)"}
+    lhs: "-Dt(V)"
+    rhs: "dot([0, 0, -m*g], Dt([l*sin(theta)*cos(phi), l*sin(theta)*sin(phi), l*cos(theta)]))"
   - id: potential-limits
     kind: identity
     text: "If theta = 0 then V = mgl. If theta = 180 then V = -mgl."

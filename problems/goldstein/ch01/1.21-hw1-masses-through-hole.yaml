@@ -25,9 +25,12 @@ claims:
   - id: potential-first-principles
     kind: identity
     text: "V = -m2 g (R - r)"
-    note: "First-principles check: the height of m2 is z = -(R - r), the table at z = 0, V = m2 g z."
-    lhs: "-m2*g*(R - r)"
-    rhs: "m2*g*(-(R - r))"
+    note: >-
+      First-principles check: V is the potential of the weight (0, 0, -m2 g) on m2 at (0, 0, -(R - r)), the
+      table at z = 0: -dV/dt is the weight's power, F . r2'.
+    given: {V: "-m2*g*(R - r)"}
+    lhs: "-Dt(V)"
+    rhs: "dot([0, 0, -m2*g], Dt([0, 0, -(R - r)]))"
   - id: potential-at-r-0
     kind: identity
     text: "V is obtained so that V = -m g R when r = 0"
@@ -38,9 +41,12 @@ claims:
   - id: potential-at-r-equal-r
     kind: identity
     text: "and so that V = 0 when r = R"
-    given: {r: R}
-    lhs: "-m2*g*(R - r)"
-    rhs: 0
+    note: >-
+      Checked against the other printed value and the work of gravity, not against the formula built to
+      satisfy both: V(R) = V(0) - W, W the work of the weight (0, 0, -m2 g) on m2, at height -(R - s), as s goes
+      from 0 to R; V(0) = -m2 g R as printed.
+    lhs: 0
+    rhs: "-m2*g*R - integrate(dot([0, 0, -m2*g], diff([0, 0, -(R - s)], s)), (s, 0, R))"
   - id: lagrangian
     kind: identity
     text: "L = T - V = (1/2)(m2 + m1) r'^2 + (1/2) m1 r^2 theta'^2 + m2 g (R - r)"

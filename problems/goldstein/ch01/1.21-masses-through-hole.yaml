@@ -24,9 +24,12 @@ claims:
   - id: potential-energy
     kind: identity
     text: "V = -m2 g (l - r)"
-    note: "First-principles check: m2 g times the height -(l - r) of m2."
-    lhs: "-m2*g*(l - r)"
-    rhs: "m2*g*(-(l - r))"
+    note: >-
+      First-principles check: V is the potential of the weight (0, 0, -m2 g) on m2 at (0, 0, -(l - r)), as in
+      kinetic-energy: -dV/dt is the weight's power, F . r2'.
+    given: {V: "-m2*g*(l - r)"}
+    lhs: "-Dt(V)"
+    rhs: "dot([0, 0, -m2*g], Dt([0, 0, -(l - r)]))"
   - id: potential-limits
     kind: identity
     text: "V = -m g l when r = 0 and V = 0 when r = l"

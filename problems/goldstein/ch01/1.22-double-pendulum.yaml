@@ -23,9 +23,12 @@ claims:
   - id: v1
     kind: identity
     text: "V1 = -m1 g l1 cos theta1"
-    note: "First-principles check: V = -m g y with y downward."
-    lhs: "-m1*g*l1*cos(theta1)"
-    rhs: "-m1*g*(l1*cos(theta1))"
+    note: >-
+      First-principles check: V1 is the potential of the weight (0, m1 g) (y downward) on the first mass at
+      (l1 sin theta1, l1 cos theta1), as in t1: -dV1/dt is the weight's power, F . r1'.
+    given: {V1: "-m1*g*l1*cos(theta1)"}
+    lhs: "-Dt(V1)"
+    rhs: "dot([0, m1*g], Dt([l1*sin(theta1), l1*cos(theta1)]))"
   - id: l1
     kind: identity
     text: "L1 = T1 - V1 = (1/2) m l1 theta1'^2 + m g l1 cos theta1"
@@ -55,10 +58,13 @@ claims:
   - id: v2
     kind: identity
     text: "V2 = -m2 g y2 = -m g (l1 cos theta1 + l2 cos theta2)"
-    note: "First-principles check: V2 = -m2 g y2 with y2 the (downward) height coordinate of the second mass."
-    given: {Y2: "l1*cos(theta1) + l2*cos(theta2)"}
-    lhs: "-m2*g*(l1*cos(theta1) + l2*cos(theta2))"
-    rhs: "-m2*g*Y2"
+    note: >-
+      First-principles check: V2 is the potential of the weight (0, m2 g) (y downward) on the second mass at
+      (x2, y2), the position of t2: -dV2/dt is the weight's power, F . r2'.
+    given: {X2: "l1*sin(theta1) + l2*sin(theta2)", Y2: "l1*cos(theta1) + l2*cos(theta2)",
+            V2: "-m2*g*(l1*cos(theta1) + l2*cos(theta2))"}
+    lhs: "-Dt(V2)"
+    rhs: "dot([0, m2*g], Dt([X2, Y2]))"
   - id: lagrangian-sum
     kind: derivation
     text: >-

@@ -38,8 +38,12 @@ claims:
   - id: terminal-velocity-balance
     kind: identity
     text: "at terminal velocity m z'' = 0, so m g = k z' and z' = m g / k"
-    given: {z_dot: "m*g/k"}
-    lhs: "m*g - k*z_dot"
+    note: >-
+      Checked on the equation of motion itself, from L and F: at z'' = 0 and z' = mg/k, d/dt dL/dz' - dL/dz
+      + dF/dz' vanishes. L = m z'^2/2 + m g z, z downward, the Lagrangian of the printed equation (eom-z-downward);
+      with the printed L (z upward) the terminal velocity is -mg/k.
+    given: {L: "m*z_dot**2/2 + m*g*z", F: "k*z_dot**2/2"}
+    lhs: "subs(subs(EL(L, z) + diff(F, z_dot), z_ddot, 0), z_dot, m*g/k)"
     rhs: 0
   - id: substitution
     kind: identity

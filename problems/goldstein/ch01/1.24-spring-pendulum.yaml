@@ -27,14 +27,20 @@ claims:
   - id: potential-energy
     kind: identity
     text: "V = -m g r cos theta + (1/2) k (r - La)^2"
-    note: "First-principles check: gravity m g times the height -r cos theta, plus the spring energy of the stretch r - La."
-    lhs: "-m*g*r*cos(theta) + k*(r - La)**2/2"
-    rhs: "m*g*(-r*cos(theta)) + k*(r - La)**2/2"
+    note: >-
+      First-principles check: V is the potential of the forces on the mass at (r sin theta, -r cos theta): its
+      weight (0, -m g) and the spring's pull -k (r - La) along the spring's direction (sin theta, -cos theta);
+      -dV/dt is their power, F . r'.
+    given: {V: "-m*g*r*cos(theta) + k*(r - La)**2/2"}
+    lhs: "-Dt(V)"
+    rhs: "dot([0, -m*g] - k*(r - La)*[sin(theta), -cos(theta)], Dt([r*sin(theta), -r*cos(theta)]))"
   - id: lagrangian
     kind: identity
     text: "L = T - V = (1/2) m (r'^2 + (r theta')^2) + m g r cos theta - (1/2) k (r - La)^2"
+    note: "T from the position (r sin theta, -r cos theta), as in kinetic-energy; V as printed (potential-energy)."
+    given: {T: "m*(Dt(r*sin(theta))**2 + Dt(-r*cos(theta))**2)/2", V: "-m*g*r*cos(theta) + k*(r - La)**2/2"}
     lhs: "m*(r_dot**2 + (r*theta_dot)**2)/2 + m*g*r*cos(theta) - k*(r - La)**2/2"
-    rhs: "m*(r_dot**2 + (r*theta_dot)**2)/2 - (-m*g*r*cos(theta) + k*(r - La)**2/2)"
+    rhs: "T - V"
   - id: partials
     kind: identity
     text: "dL/dr = m g cos theta + m r theta'^2 - k(r - La); d/dt dL/dr' = m r''; dL/dtheta = -m g r sin theta; d/dt dL/dtheta' = d/dt(m r^2 theta') = m r^2 theta'' + 2 m r r' theta'"
@@ -65,10 +71,15 @@ claims:
   - id: equilibrium
     kind: identity
     text: "Solve the first equation for r (theta = theta' = 0, r' = r'' = 0): r = La + m g/k; the second gives theta = 0"
-    note: "The OCR's initial conditions are garbled ('r0 = 0'); read as the equilibrium at rest. Checked: the static r equation vanishes at r = La + m g/k."
-    given: {req: "La + m*g/k"}
-    lhs: "k/m*(req - La) - g"
-    rhs: 0
+    note: >-
+      The OCR's initial conditions are garbled ('r0 = 0'); read as the equilibrium at rest. Checked on the
+      Euler-Lagrange equations of L: at theta = theta' = theta'' = 0 and r' = r'' = 0, the r equation vanishes at
+      r = La + m g/k, and the theta equation at any r.
+    given: {L: "m*(r_dot**2 + (r*theta_dot)**2)/2 + m*g*r*cos(theta) - k*(r - La)**2/2",
+            Er: "EL(L, r)", Eth: "EL(L, theta)"}
+    lhs: ["subs(subs(subs(subs(subs(Er, theta, 0), theta_dot, 0), r_dot, 0), r_ddot, 0), r, La + m*g/k)",
+          "subs(subs(subs(subs(Eth, theta, 0), theta_dot, 0), r_dot, 0), theta_ddot, 0)"]
+    rhs: [0, 0]
   - id: deviation-r
     kind: identity
     text: "x = r - (La + m g/k): to first order x'' = -(k/m) x"

@@ -15,34 +15,42 @@ claims:
   - id: direction-ratio
     kind: identity
     text: "vy/vx = Vy/Vx with vy = dy/dt, vx = dx/dt, Vy = y(t), Vx = x(t) - f(t)"
-    note: "Checked as: with the velocity parallel to (x - f, y), vy = vx y/(x - f), the two ratios agree."
-    given: {vy: "vx*y/(x - f)"}
-    lhs: "vy/vx"
-    rhs: "y/(x - f)"
+    note: >-
+      Checked as the statement that the directions are the same: vy/vx - Vy/Vx is, up to the factor
+      -1/(vx Vx), the z component of v x V, which vanishes exactly when the velocity lies along the vector V that
+      joins the point (f(t), 0) to the particle.
+    given: {Vx: "x - f", Vy: y}
+    lhs: "vy/vx - Vy/Vx"
+    rhs: "-dot(cross([vx, vy, 0], [Vx, Vy, 0]), [0, 0, 1])/(vx*Vx)"
     where: ["vx != 0", "x - f != 0"]
   - id: separated-form
     kind: identity
     text: "dy/dx = y(t)/(x(t) - f(t)), i.e. dy/y(t) = dx/(x(t) - f(t))"
-    note: "dy and dx taken along the motion as vy dt and vx dt; dt cancels."
-    given: {vy: "vx*y/(x - f)"}
-    lhs: "vy/y"
-    rhs: "vx/(x - f)"
-    where: ["y != 0", "x - f != 0"]
+    note: >-
+      dy and dx taken along the motion as vy dt and vx dt; dt cancels. Checked as the same constraint: in each
+      form, the left side minus the right is, up to a factor, the z component cz of v x V (V = (x - f, y)),
+      which vanishes exactly when the velocity lies along V.
+    given: {Vx: "x - f", Vy: y, cz: "dot(cross([vx, vy, 0], [Vx, Vy, 0]), [0, 0, 1])"}
+    lhs: ["vy/vx - y/(x - f)", "vy/y - vx/(x - f)"]
+    rhs: ["-cz/(vx*Vx)", "-cz/(Vy*Vx)"]
+    where: ["vx != 0", "y != 0", "x - f != 0"]
   - id: pfaffian-form
     kind: identity
     text: "our constraint equation is actually y dx + (f(t) - x) dy + (0) dt = 0"
-    note: "Checked along the motion: with dy/dx = y/(x - f), y dx + (f - x) dy vanishes."
-    given: {vy: "vx*y/(x - f)"}
+    note: >-
+      Checked along the motion (the differentials divided by dt): the form is the z component of v x V, V = (x - f, y),
+      which vanishes exactly when the velocity lies along V.
     lhs: "y*vx + (f - x)*vy"
-    rhs: 0
-    where: ["x - f != 0"]
+    rhs: "dot(cross([vx, vy, 0], [x - f, y, 0]), [0, 0, 1])"
   - id: f-from-integrating-factor
     kind: identity
     text: "dF/dy = (f(t) - x) I gives f(t) = (dF/dy)(1/I(x, y)) + x"
-    note: "Fy stands for dF/dy and Ifac for the integrating factor I(x, y); the third of the printed conditions dF/dt = 0, dF/dx = y I, dF/dy = (f - x) I, solved for f."
-    given: {Fy: "(f - x)*Ifac"}
-    lhs: "Fy/Ifac + x"
-    rhs: f
+    note: >-
+      Fy stands for dF/dy and Ifac for the integrating factor I(x, y); the third of the printed conditions
+      dF/dt = 0, dF/dx = y I, dF/dy = (f - x) I, solved for f. Checked as: the printed f(t) minus its right side
+      is the condition dF/dy - (f - x) I divided by -I, so one holds exactly when the other does.
+    lhs: "f - (Fy/Ifac + x)"
+    rhs: "-(Fy - (f - x)*Ifac)/Ifac"
   - id: nonholonomic
     kind: holonomic
     text: >-

@@ -4,7 +4,6 @@ dimensions: true
 symbols:
   x: {real: true, dimension: L}
   y: {real: true, dimension: L}
-  k: {nonzero: true, dimension: "1/T"}
   f: {function: [t], dimension: L}
   vx: {real: true, dimension: "L/T"}
   vy: {real: true, dimension: "L/T"}
@@ -15,35 +14,32 @@ claims:
       the ratio of the velocity vector components must be equal to the ratio of the components of the vector that
       connects the particle to the point on the x-axis: vy/vx = Vy/Vx with Vy = y(t), Vx = x(t) - f(t)
     note: >-
-      Checked from the constraint itself: a velocity directed towards the point (f(t), 0) is v = k (f - x, -y) for
-      some k != 0; then vy/vx equals the printed Vy/Vx (which joins the point to the particle; the ratio is the same).
-    given:
-      vx: "k*(f - x)"
-      vy: "-k*y"
-      Vx: "x - f"
-      Vy: "y"
-    lhs: "vy/vx"
-    rhs: "Vy/Vx"
-    where: ["x - f != 0"]
+      Checked as the statement that the directions are the same: vy/vx - Vy/Vx is, up to the factor
+      -1/(vx Vx), the z component of v x V, which vanishes exactly when the velocity lies along the vector V that
+      joins the point (f(t), 0) to the particle (a velocity towards the point is along -V: the ratio is the same).
+    given: {Vx: "x - f", Vy: y}
+    lhs: "vy/vx - Vy/Vx"
+    rhs: "-dot(cross([vx, vy, 0], [Vx, Vy, 0]), [0, 0, 1])/(vx*Vx)"
+    where: ["vx != 0", "x - f != 0"]
   - id: separated
     kind: identity
     text: "dy/dx = y(t)/(x(t) - f(t)), i.e. dy/y(t) = dx/(x(t) - f(t))"
-    note: "Checked along the motion, the differentials divided by dt: vy/y = vx/(x - f) for v = k (f - x, -y)."
-    given:
-      vx: "k*(f - x)"
-      vy: "-k*y"
-    lhs: "[vy/vx, vy/y]"
-    rhs: "[y/(x - f), vx/(x - f)]"
-    where: ["x - f != 0", "y != 0"]
+    note: >-
+      Along the motion, the differentials divided by dt. Checked as the same constraint: in each form, the left
+      side minus the right is, up to a factor, the z component cz of v x V (V = (x - f, y)), which vanishes
+      exactly when the velocity lies along V.
+    given: {Vx: "x - f", Vy: y, cz: "dot(cross([vx, vy, 0], [Vx, Vy, 0]), [0, 0, 1])"}
+    lhs: ["vy/vx - y/(x - f)", "vy/y - vx/(x - f)"]
+    rhs: ["-cz/(vx*Vx)", "-cz/(Vy*Vx)"]
+    where: ["vx != 0", "x - f != 0", "y != 0"]
   - id: pfaffian-form
     kind: identity
     text: "the constraint can be written y dx + (f(t) - x) dy = 0"
-    note: "Checked along the motion (differentials divided by dt) for v = k (f - x, -y): y vx + (f - x) vy = 0."
-    given:
-      vx: "k*(f - x)"
-      vy: "-k*y"
+    note: >-
+      Checked along the motion (the differentials divided by dt): the form is the z component of v x V, V = (x - f, y),
+      which vanishes exactly when the velocity lies along V.
     lhs: "y*vx + (f - x)*vy"
-    rhs: 0
+    rhs: "dot(cross([vx, vy, 0], [x - f, y, 0]), [0, 0, 1])"
   - id: separated-nonholonomic
     kind: holonomic
     text: "dy/y(t) = dx/(x(t) - f(t)): This cannot be integrated with f(t) being arbitrary. Thus the constraint is nonholonomic."

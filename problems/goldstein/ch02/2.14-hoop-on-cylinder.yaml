@@ -270,10 +270,13 @@ claims:
   - id: theta-dot-squared
     kind: identity
     text: "Therefore theta'^2 = g/(R + r) - g/(R + r) cos theta"
-    note: "OCR: q read as g."
-    given: {B: "-g/(R + r)", A: "g/(R + r)"}
-    lhs: "A + B*cos(theta)"
-    rhs: "g/(R + r) - g/(R + r)*cos(theta)"
+    note: >-
+      OCR: q read as g. Checked as a first integral of the equation of motion theta'' = g sin theta/(2(R + r))
+      (theta-ddot-corrected; the printed A and B give it): along the motion, d/dt of the printed theta'^2 is
+      2 theta' theta'', and it vanishes at theta = 0, where the hoop starts at rest.
+    given: {W: "g/(R + r) - g/(R + r)*cos(theta)"}
+    lhs: ["Dt(W)", "subs(W, theta, 0)"]
+    rhs: ["2*theta_dot*g/(2*(R + r))*sin(theta)", 0]
   - id: theta-dot-squared-energy
     kind: identity
     text: "theta'^2 = g/(R + r) - g/(R + r) cos theta, against the conservation of energy from rest at the top"

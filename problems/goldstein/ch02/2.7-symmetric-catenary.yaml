@@ -71,21 +71,6 @@ claims:
     given: {b: 0}
     lhs: ["a*cosh((x - b)/a)", "a*cosh((x0 - b)/a)", "a*cosh((-x0 - b)/a)"]
     rhs: ["a*cosh(x/a)", "a*cosh(x0/a)", "a*cosh(x0/a)"]
-  - id: beta-of-rho
-    kind: derivation
-    text: >-
-      In terms of the dimensionless quantities rho = x2/a, beta = 1/alpha = y2/x2, the equation is y0 = a cosh(x0/a),
-      y0/x0 = a cosh(rho)/x0, y0/x0 = cosh(rho)/rho, beta = cosh(rho)/rho
-    note: >-
-      The text writes rho = x2/a and beta = y2/x2 for the endpoint it calls (x0, y0) in the equations; read as
-      rho = x0/a and beta = y0/x0. With x and y interchanged, y is the radius here, so beta = radius/half-separation
-      is 1/alpha of the problem.
-    given: {y0: "a*cosh(x0/a)", rho: "x0/a", beta: "y0/x0"}
-    steps:
-      - "beta"
-      - "y0/x0"
-      - "a*cosh(rho)/x0"
-      - "cosh(rho)/rho"
   - id: beta-derivative
     kind: identity
     text: "The minimum value of beta in terms of rho can be found by taking the derivative, and setting to zero: 0 = d/drho((1/rho) cosh rho) = (1/rho) sinh rho - cosh rho/rho^2"
@@ -123,18 +108,6 @@ claims:
     expr: "1/beta0"
     value: 0.66
     abs_tolerance: 0.005
-  - id: k-equation
-    kind: derivation
-    text: >-
-      If we start at Goldstein's equation, again, only this time recognize b = 0 due to symmetry from the start:
-      x = a cosh(y/a), x/a = cosh((x/a)(y/x)). Using the dimensional quantities defined in the problem, k = x2/a,
-      alpha = y2/x2, we have k = cosh(k alpha)
-    note: "Checked at the endpoint (x2, y2) of the curve x = a cosh(y/a): x2 = a cosh(y2/a), k = x2/a, alpha = y2/x2."
-    given: {x2: "a*cosh(y2/a)", k: "x2/a", alpha: "y2/x2"}
-    steps:
-      - "k"
-      - "cosh((x2/a)*(y2/x2))"
-      - "cosh(k*alpha)"
   - id: tangency
     kind: identity
     text: "Taking the derivative with respect to k, 1 = alpha0 sinh(k alpha0)"
@@ -168,9 +141,13 @@ claims:
   - id: k-transcendental
     kind: identity
     text: "Plug this into k = cosh(k alpha): k = cosh(k/sqrt(k^2 - 1))"
-    given: {alpha0: "1/sqrt(k**2 - 1)"}
-    lhs: "cosh(k*alpha0)"
-    rhs: "cosh(k/sqrt(k**2 - 1))"
+    note: >-
+      Checked where the plug-in is made, on the tangency k^2 - 1/alpha0^2 = 1, parametrized as in k-alpha0-relation
+      (k = cosh u, alpha0 = 1/sinh u, u > 0): there k/sqrt(k^2 - 1) is k alpha0, so the printed equation is
+      k = cosh(k alpha0).
+    given: {k: "cosh(u)", alpha0: "1/sinh(u)"}
+    lhs: "cosh(k/sqrt(k**2 - 1))"
+    rhs: "cosh(k*alpha0)"
   - id: k-value
     kind: value
     text: "Solving this numerically for k yields, k ~ 1.81"
@@ -218,6 +195,20 @@ claims:
     value: 0.66
     abs_tolerance: 0.005
 unchecked:
+  - text: >-
+      In terms of the dimensionless quantities rho = x2/a, beta = 1/alpha = y2/x2, the equation is y0 = a cosh(x0/a),
+      y0/x0 = a cosh(rho)/x0, y0/x0 = cosh(rho)/rho, beta = cosh(rho)/rho
+    reason: >-
+      a change of variables: rho = x0/a and beta = y0/x0 put into the endpoint condition y0 = a cosh(x0/a) (checked in
+      symmetric-catenary) give beta = cosh(rho)/rho term for term, so a check would only repeat the substitution (it
+      was the claim beta-of-rho, which lint found to check nothing)
+  - text: >-
+      only this time recognize b = 0 due to symmetry from the start: x = a cosh(y/a), x/a = cosh((x/a)(y/x)). Using the
+      dimensional quantities defined in the problem, k = x2/a, alpha = y2/x2, we have k = cosh(k alpha)
+    reason: >-
+      a change of variables: k = x2/a and alpha = y2/x2 put into the endpoint condition x2 = a cosh(y2/a) (the curve of
+      symmetric-catenary with x and y interchanged) give k = cosh(k alpha) term for term (it was the claim k-equation,
+      which lint found to check nothing)
   - text: "Starting with Goldstein's form for a catenary, in section 2.2, not 2.1 ... In Marion and Thorton this is made clear (pg 222) ... MathWorld's analysis of a surface of revolution"
     reason: "references to other texts; the catenary itself is checked in area-euler-lagrange and catenary-solves"
   - text: "recognizing by symmetry that the soap film problem and the catenary problem are the same ... if you hang a rope from two points ... This shape revolved around the x-axis looks like a horizontal worm hole ... The two shapes are physically equivalent"

@@ -12,6 +12,7 @@ symbols:
   rp: {positive: true, dimension: L}
   theta: {real: true, range: [-3, 3], dimension: 1}
   theta0: {real: true, dimension: 1}
+  eps: {nonnegative: true, range: [0, 1], dimension: 1}
 coordinates: [theta]
 claims:
   - id: circle-radius
@@ -31,9 +32,12 @@ claims:
   - id: half-radius
     kind: identity
     text: "So r_p = r_c/2"
-    given: {rp: "l**2/(2*m*k)", rc: "l**2/(m*k)"}
-    lhs: rp
-    rhs: "rc/2"
+    note: >-
+      Checked from the orbit equation r = l^2/(mk(1 + eps cos(theta - theta'))) itself, not from the two radii as
+      printed: the parabola (eps = 1) at its perihelion theta = theta', against half the circle (eps = 0).
+    given: {orbit: "l**2/(m*k*(1 + eps*cos(theta - theta0)))"}
+    lhs: "subs(subs(orbit, eps, 1), theta, theta0)"
+    rhs: "subs(orbit, eps, 0)/2"
   - id: circle-speed
     kind: derivation
     text: "The speed of a particle in a circular orbit is v_c^2 = r^2 theta'^2 -> v_c^2 = r^2 (l^2/(m^2 r^4)) -> v_c = l/(mr)"

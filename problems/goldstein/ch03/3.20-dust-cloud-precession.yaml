@@ -11,12 +11,17 @@ symbols:
   l: {positive: true, dimension: "M*L**2/T"}
   r: {positive: true, dimension: L}
   r0: {positive: true, dimension: L}
+  theta: {real: true, dimension: 1}
+coordinates: [theta]
 claims:
   - id: period-angular-momentum
     kind: identity
     text: "T = 2 pi/theta'; for a circular orbit theta' = l/(m r^2); thus T = 2 pi m r^2/l"
-    given: {w: "l/(m*r**2)"}
-    lhs: "2*pi/w"
+    note: >-
+      First-principles check: l is the angular momentum m (x y' - y x') of the planet on the circle
+      (r cos theta, r sin theta); with it, the printed T is 2 pi/theta'.
+    given: {l: "m*(r*cos(theta)*Dt(r*sin(theta)) - r*sin(theta)*Dt(r*cos(theta)))"}
+    lhs: "2*pi/theta_dot"
     rhs: "2*pi*m*r**2/l"
   - id: circular-condition
     kind: identity
@@ -45,9 +50,11 @@ claims:
   - id: orbital-angular-velocity
     kind: identity
     text: "Here the orbital angular velocity is omega_orb = sqrt(k/(m r^3) + C)"
-    note: "omega_orb = 2 pi/T, with r the radius r0 of the orbit."
-    given: {r: "r0"}
-    lhs: "2*pi/(2*pi/sqrt(k/(m*r0**3) + C))"
+    note: >-
+      omega_orb = 2 pi/T = theta', with r the radius r0 of the orbit. Checked from the angular momentum rather than
+      from the printed T: theta' = l/(m r0^2) with l = sqrt(m r0 k + m^2 C r0^4) (angular-momentum).
+    given: {r: "r0", l: "sqrt(m*r0*k + m**2*C*r0**4)"}
+    lhs: "l/(m*r0**2)"
     rhs: "sqrt(k/(m*r**3) + C)"
   - id: free-orbit
     kind: identity

@@ -22,10 +22,13 @@ claims:
   - id: cm-speeds
     kind: identity
     text: "v = v0: v1' = m2 v0/(m1 + m2); this equation works the same way for v2', v2' = m1 v0/(m1 + m2)"
-    note: "v2' = (mu/m2) v, at v = v0 (elastic collision: the relative speed is unchanged, and is v0 before it)."
-    given: {v: "v0", mu: "m1*m2/(m1 + m2)"}
-    lhs: ["mu/m1*v", "mu/m2*v"]
-    rhs: ["m2/(m1 + m2)*v0", "m1/(m1 + m2)*v0"]
+    note: >-
+      First-principles check: before the collision, in the CM frame, the incident particle moves at v0 - v_cm and
+      the target at -v_cm, v_cm = (m1 v0 + m2 0)/(m1 + m2) the velocity of the center of mass; an elastic collision
+      keeps these speeds, so they are v1' and v2'.
+    given: {vcm: "(m1*v0 + m2*0)/(m1 + m2)"}
+    lhs: ["v0 - vcm", "0 - vcm"]
+    rhs: ["m2/(m1 + m2)*v0", "-m1/(m1 + m2)*v0"]
   - id: elastic-energy
     kind: identity
     text: "because elastic collisions conserve kinetic energy, v = v0: the relative speed after the collision equals the initial speed"
@@ -39,8 +42,11 @@ claims:
   - id: cm-velocity
     kind: identity
     text: "(m1 + m2) v_cm = m1 v0; we see v_cm = m1 v0/(m1 + m2); this is the same as v2': v2' = v_cm"
-    given: {vcm: "m1*v0/(m1 + m2)"}
-    lhs: ["(m1 + m2)*vcm", "vcm"]
+    note: >-
+      First-principles check: v_cm is the rate of the center of mass (m1 x1 + m2 x2)/(m1 + m2), the incident
+      particle at x1 = v0 t and the target at rest at x2 = 0; the second entry is v2' of cm-speeds.
+    given: {xcm: "(m1*v0*t + m2*0)/(m1 + m2)"}
+    lhs: ["(m1 + m2)*diff(xcm, t)", "diff(xcm, t)"]
     rhs: ["m1*v0", "m1/(m1 + m2)*v0"]
   - id: triangle
     kind: identity

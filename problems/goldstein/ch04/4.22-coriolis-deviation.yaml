@@ -82,12 +82,16 @@ claims:
     lhs: "dot(2*cross(V, Om), cross(V, [0, 0, 1]))"
     rhs: "2*w*cos(theta)*(vx**2 + vy**2)"
   - id: distance
-    kind: identity
+    kind: derivation
     text: "The distance affected by this acceleration can be found through the equation of motion, d = (1/2) ac t^2 = v omega cos theta t^2"
-    note: "OCR: 'd =12act 2 = vω cos θt2' read as d = (1/2) a_c t^2 = v omega cos(theta) t^2."
+    note: >-
+      OCR: 'd =12act 2 = vω cos θt2' read as d = (1/2) a_c t^2 = v omega cos(theta) t^2. The first step is d from
+      the equation of motion d'' = ac, from rest: the constant acceleration integrated twice over time.
     given: {ac: "2*v*w*cos(theta)"}
-    lhs: "ac*t**2/2"
-    rhs: "v*w*cos(theta)*t**2"
+    steps:
+      - "integrate(integrate(ac, (s, 0, u)), (u, 0, t))"
+      - "ac*t**2/2"
+      - "v*w*cos(theta)*t**2"
   - id: distance-first-principles
     kind: identity
     text: "d = v omega cos theta t^2 solves the equation of motion of the sideways displacement"

@@ -141,7 +141,8 @@ claims:
   - id: r0-squared
     kind: identity
     text: "we now have r0^2 = (4/3) a^2"
-    given: {I: "4*M*a**2/3"}
+    note: "r0^2 = I/M, with I the first-principles moment of the door about the hinge (the first step of rectangle-hinge)."
+    given: {I: "M/(2*a)*integrate(x**2, (x, 0, 2*a))"}
     lhs: "I/M"
     rhs: "4*a**2/3"
   - id: time-formula

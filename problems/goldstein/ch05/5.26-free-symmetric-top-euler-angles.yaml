@@ -25,10 +25,11 @@ claims:
       For an axially symmetric body, symmetry axis Lz, we have I1 = I2, and Euler's equations are
       I1 omega1' = (I1 - I3) omega2 omega3, I2 omega2' = (I3 - I1) omega1 omega3, I3 omega3' = 0
     note: >-
-      OCR lost the dots. The left sides are Euler's equations (5.39') with N = 0, I_i omega_i' = omega_j omega_k (I_j - I_k),
+      OCR lost the dots. First-principles check: with no torque, L = (I1 omega1, I2 omega2, I3 omega3) is constant
+      in space, so in the body frame dL/dt + omega x L = 0, i.e. I_i omega_i' are the components of L x omega;
       at I2 = I1.
     given: {I2: I1}
-    lhs: ["w2*w3*(I2 - I3)", "w3*w1*(I3 - I1)", "w1*w2*(I1 - I2)"]
+    lhs: "cross([I1*w1, I2*w2, I3*w3], [w1, w2, w3])"
     rhs: ["(I1 - I3)*w2*w3", "(I3 - I1)*w1*w3", 0]
   - id: goldstein-solution
     kind: identity
@@ -177,9 +178,15 @@ claims:
   - id: omega3-plugged
     kind: identity
     text: "Plugging this result into (3): omega3 = A cos theta/sin theta cos(Omega t + psi + delta) + psi'"
+    note: >-
+      First-principles check: omega3 from the rotation itself, the (2, 1) entry of A dA^T/dt as in omega-components
+      (its first column, second component), with the result phi' = A cos(Omega t + delta + psi)/sin theta put in.
     given:
-      phid: "A*cos(Omega*t + delta + psi)/sin(theta)"
-    lhs: "phid*cos(theta) + psi_dot"
+      D: "Matrix([[cos(phi), sin(phi), 0], [-sin(phi), cos(phi), 0], [0, 0, 1]])"
+      C: "Matrix([[1, 0, 0], [0, cos(theta), sin(theta)], [0, -sin(theta), cos(theta)]])"
+      B: "Matrix([[cos(psi), sin(psi), 0], [-sin(psi), cos(psi), 0], [0, 0, 1]])"
+      w3k: "dot(B*C*D*transpose(Dt(B*C*D))*[1, 0, 0], [0, 1, 0])"
+    lhs: "subs(w3k, phi_dot, A*cos(Omega*t + delta + psi)/sin(theta))"
     rhs: "A*cos(theta)/sin(theta)*cos(Omega*t + psi + delta) + psi_dot"
   - id: omega3-on-locus
     kind: identity

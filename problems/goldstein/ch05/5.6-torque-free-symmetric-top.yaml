@@ -48,8 +48,11 @@ claims:
     kind: identity
     text: "(corrected) omega1' = -((I3 - I)/I omega3) omega2, omega2' = +((I3 - I)/I omega3) omega1, omega3' = 0"
     corrects: euler-free-symmetric
-    given: {I2: I1}
-    lhs: ["w2*w3*(I2 - I3)/I1", "w3*w1*(I3 - I1)/I2", "w1*w2*(I1 - I2)/I3"]
+    note: >-
+      First-principles check: with no torque, L = (I1 omega1, I2 omega2, I3 omega3) is constant in space, so in the
+      body frame I_i omega_i' = (L x omega)_i; at I2 = I1.
+    given: {I2: I1, Lv: "[I1*w1, I2*w2, I3*w3]", Wv: "[w1, w2, w3]"}
+    lhs: ["dot(cross(Lv, Wv), [1, 0, 0])/I1", "dot(cross(Lv, Wv), [0, 1, 0])/I2", "dot(cross(Lv, Wv), [0, 0, 1])/I3"]
     rhs: ["-((I3 - I1)/I1*w3)*w2", "((I3 - I1)/I1*w3)*w1", 0]
   - id: complex-equation
     kind: identity
@@ -265,12 +268,17 @@ claims:
   - id: sin-theta-prime-earth
     kind: identity
     text: "Using sin theta' = (Omega/phi') sin theta'', phi' = I3 omega3/(I1 cos theta), Omega = (I3 - I1)/I1 omega3, we have sin theta' = (I3 - I1)/I1 omega3 (I1 cos theta/(I3 omega3)) sin theta''"
-    note: "sin theta'' is named S2. The printed Omega = (I3 - I1)/I1 omega3 is the flattened fraction (I3 - I1)/I1 times omega3."
+    note: >-
+      sin theta'' is named S2. The printed Omega = (I3 - I1)/I1 omega3 is the flattened fraction (I3 - I1)/I1 times
+      omega3. Checked from the motion rather than by putting the printed Omega and phi' into Omega/phi': Omega = -psi'
+      (psi-dot-omega-corrected), with psi' = omega3 - phi' cos theta and phi' = L/I1, L = I3 omega3/cos theta (L3 = L cos
+      theta, phi-dot-chain).
     where: ["w3 != 0"]
     given:
-      Omega: "(I3 - I1)/I1*w3"
-      phid: "I3*w3/(I1*cos(theta))"
-    lhs: "Omega/phid*S2"
+      Lm: "I3*w3/cos(theta)"
+      phid: "Lm/I1"
+      psid: "w3 - phid*cos(theta)"
+    lhs: "-psid/phid*S2"
     rhs: "(I3 - I1)/I1*w3*(I1*cos(theta)/(I3*w3))*S2"
   - id: small-angle-step
     kind: approximation
@@ -294,14 +302,22 @@ claims:
     small: ep
     order: 2
   - id: separation-formula
-    kind: identity
+    kind: approximation
     text: "theta' = d/R = (I3 - I1)/I1 s/R, where R is the radius of the Earth and s the average distance of separation; d = (I3 - I1)/I1 s"
-    note: "Checked as: d = R theta' with theta' = (I3 - I1)/I1 theta'' and theta'' = s/R."
+    note: >-
+      Checked from the exact relation of sin-theta-prime-earth rather than from its approximated form: d = R theta'
+      and s = R theta'' (arcs on the Earth), theta' = asin((I3 - I1)/I1 omega3 (I1 cos theta/(I3 omega3)) sin theta''),
+      with the small quantities of small-angle-step (theta = ep v, theta'' = s/R = ep u, I3 = I1 (1 + ep c)); d
+      approximates (I3 - I1)/I1 s to leading order, ep^2.
+    where: ["w3 != 0"]
     given:
-      thetapp: "s/R"
-      thetap: "(I3 - I1)/I1*thetapp"
-    lhs: "R*thetap"
+      I3: "I1*(1 + ep*c)"
+      theta: "ep*v"
+      s: "R*ep*u"
+    lhs: "R*asin((I3 - I1)/I1*w3*(I1*cos(theta)/(I3*w3))*sin(s/R))"
     rhs: "(I3 - I1)/I1*s"
+    small: ep
+    order: 2
   - id: separation-value
     kind: value
     text: "d = (I3 - I1)/I1 s = (.00327)(5) = 1.6 cm"

@@ -42,12 +42,18 @@ claims:
   - id: linearized
     kind: identity
     text: "Neglecting the product pk ~ 0, we see omega1 is constant from the first equation. Solving the other two yields k' = ((I3 - I1)/I2 omega1) p, p' = ((I1 - I2)/I3 omega1) k"
-    note: "The flattened fractions read (I3 - I1)/I2 and (I1 - I2)/I3. Checked: the printed rates solve I2 k' - p omega1 (I3 - I1) = 0 and I3 p' - omega1 k (I1 - I2) = 0."
+    note: >-
+      The flattened fractions read (I3 - I1)/I2 and (I1 - I2)/I3. First-principles check against the torque-free Euler
+      equations I omega' = L x omega (L = (I1 omega1, I2 k, I3 p) the body components of the angular momentum): the
+      printed rates times I2 and I3 are its second and third components, and its first is the neglected product
+      (I2 - I3) k p.
     given:
       kdot: "(I3 - I1)/I2*w1*p"
       pdot: "(I1 - I2)/I3*w1*k"
-    lhs: ["I2*kdot - p*w1*(I3 - I1)", "I3*pdot - w1*k*(I1 - I2)"]
-    rhs: [0, 0]
+      Lv: "[I1*w1, I2*k, I3*p]"
+      Wv: "[w1, k, p]"
+    lhs: ["I2*kdot", "I3*pdot", "dot(cross(Lv, Wv), [1, 0, 0])"]
+    rhs: ["dot(cross(Lv, Wv), [0, 1, 0])", "dot(cross(Lv, Wv), [0, 0, 1])", "(I2 - I3)*k*p"]
   - id: k-second-order
     kind: identity
     text: "To solve we may differentiate the first equation, and plug into the second: k' = ((I3 - I1)/I2 omega1) p -> k'' + ((I1 - I3)(I1 - I2)/(I2 I3) omega1^2) k = 0"

@@ -18,6 +18,7 @@ symbols:
   TE: {positive: true, dimension: T}
   x: {real: true, dimension: L}
   y: {real: true, dimension: L}
+  qf: {function: [t], complex: true, dimension: L}
 coordinates: [x, y]
 claims:
   - id: omega-components
@@ -71,9 +72,11 @@ claims:
     text: "The g/l terms were found using approximations for the tension components, that is, Tx = -T x/l -> Tx/(ml) = g/l and the same for y"
     note: >-
       Read as: T_x = -T x/l with T ~ m g (small swings), so T_x/m = -(g/l) x (the OCR's 'Tx/ml = g/l' is the
-      coefficient of -x). Checked with T = m g.
-    given: {Tt: "m*g"}
-    lhs: ["-Tt*x/l/m", "-Tt*y/l/m"]
+      coefficient of -x). First-principles check: the tension, of magnitude T = m g, pulls the bob at
+      (x, y, -sqrt(l^2 - x^2 - y^2)) along the string towards the pivot; its horizontal components, over m.
+    given:
+      Tv: "m*g*[-x, -y, sqrt(l**2 - x**2 - y**2)]/l"
+    lhs: ["dot(Tv, [1, 0, 0])/m", "dot(Tv, [0, 1, 0])/m"]
     rhs: ["-g/l*x", "-g/l*y"]
   - id: lagrangian
     kind: identity
@@ -147,9 +150,14 @@ claims:
   - id: xi-from-q
     kind: identity
     text: "We can simplify our expression then, using q: xi = q e^(-i omega sin lambda t)"
-    given: {q: "A*exp(I*sqrt(g/l)*t) + B*exp(-I*sqrt(g/l)*t)"}
-    lhs: "exp(-I*w*sin(lam)*t)*(A*exp(I*sqrt(g/l)*t) + B*exp(-I*sqrt(g/l)*t))"
-    rhs: "q*exp(-I*w*sin(lam)*t)"
+    note: >-
+      Checked as why q simplifies it: for any q(t), xi = q e^(-i omega sin lambda t) put into
+      xi'' + (g/l) xi + 2i omega sin lambda xi' leaves e^(-i omega sin lambda t) (q'' + (g/l) q) plus the second-order
+      (omega sin lambda)^2 xi of xi-solution; so xi solves the equation (to first order) when q solves the pendulum's
+      q'' + (g/l) q = 0, whose solution pendulum-solution checks.
+    given: {xi: "qf*exp(-I*w*sin(lam)*t)"}
+    lhs: "diff(xi, t, 2) + g/l*xi + 2*I*w*sin(lam)*diff(xi, t)"
+    rhs: "exp(-I*w*sin(lam)*t)*(diff(qf, t, 2) + g/l*qf) + (w*sin(lam))**2*xi"
   - id: plane-rotation
     kind: identity
     text: "the angular frequency of the plane's rotation is omega sin lambda (xi = q e^(-i omega sin lambda t))"
@@ -171,10 +179,13 @@ claims:
   - id: foucault-period
     kind: identity
     text: "The period can be found using omega = 2 pi/T: (2 pi/T_earth) cos theta = 2 pi/T_Foucault -> T_Foucault = T_Earth/cos theta"
-    note: "Checked as: the printed T_Foucault satisfies the printed equation (theta < pi/2)."
-    given: {TF: "TE/cos(theta)"}
-    lhs: "2*pi/TE*cos(theta)"
-    rhs: "2*pi/TF"
+    note: >-
+      Checked from the rotation of the plane of swing (plane-rotation): at the rate omega sin lambda, a full turn
+      takes 2 pi/(omega sin lambda), with omega = 2 pi/T_Earth and the latitude lambda = pi/2 - theta (latitude);
+      theta < pi/2.
+    given: {w: "2*pi/TE", lam: "pi/2 - theta"}
+    lhs: "2*pi/(w*sin(lam))"
+    rhs: "TE/cos(theta)"
   - id: poles-and-equator
     kind: identity
     text: "the pendulum rotates completely in 1 day at the North pole where theta = 0 and has no rotation at the equator where theta = 90 degrees"

@@ -20,10 +20,19 @@ claims:
   - id: phi-dot-from-goldstein
     kind: identity
     text: "From Goldstein's section on Euler angles, phi' = (I1 b - I1 a cos theta)/(I1 sin^2 theta) = (p_phi - p_psi cos theta)/(I1 sin^2 theta)"
-    note: "Goldstein's constants of the heavy symmetric top: p_psi = I1 a, p_phi = I1 b."
-    given: {a: {tex: '\frac{p_\psi}{I_1}'}, b: {tex: '\frac{p_\phi}{I_1}'}}
+    note: >-
+      Goldstein's constants of the heavy symmetric top: p_psi = I1 a, p_phi = I1 b. First-principles check of the
+      first form, as in rates-from-lagrangian (which checks the second): with the momenta p = dT/dq' of
+      T = I1(w1^2 + w2^2)/2 + I3 w3^2/2, a = p_psi/I1 and b = p_phi/I1 give back phi'.
+    given:
+      w1: {tex: '\dot\phi\sin\theta\sin\psi + \dot\theta\cos\psi'}
+      w2: {tex: '\dot\phi\sin\theta\cos\psi - \dot\theta\sin\psi'}
+      w3: {tex: '\dot\phi\cos\theta + \dot\psi'}
+      L: {tex: '\frac{1}{2} I_1 (w_1^2 + w_2^2) + \frac{1}{2} I_3 w_3^2'}
+      a: {tex: '\frac{1}{I_1}\frac{\partial L}{\partial\dot\psi}'}
+      b: {tex: '\frac{1}{I_1}\frac{\partial L}{\partial\dot\phi}'}
     lhs: {tex: '\frac{I_1 b - I_1 a\cos\theta}{I_1\sin^2\theta}'}
-    rhs: {tex: '\frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}'}
+    rhs: {tex: '\dot\phi'}
   - id: rates-from-lagrangian
     kind: identity
     text: "phi' = (p_phi - p_psi cos theta)/(I1 sin^2 theta) and psi' = p_psi/I3 - (p_phi - p_psi cos theta)/(I1 sin^2 theta) cos theta"

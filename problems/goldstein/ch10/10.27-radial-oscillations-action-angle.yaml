@@ -67,11 +67,21 @@ claims:
     at: r0
     order: 2
   - id: small-energy
-    kind: identity
     text: "H = p_r^2/2m + U(r0) + lambda^2 U''(r0)/2 = E; with eps = E - U(r0), eps = p_r^2/2m + lambda^2 k/2"
-    given: {E: "p_r**2/(2*m) + U0 + lam**2*k/2"}
-    lhs: "E - U0"
-    rhs: "p_r**2/(2*m) + lam**2*k/2"
+    note: >-
+      Checked from the exact energy rather than from the printed expansion: eps = E - U(r0) with E = H = p_r^2/2m + U(r)
+      at lambda = r - r0, and k = U''(r0), r0 the minimum of U (p_theta as in hamiltonian-near-the-minimum);
+      eps minus the printed p_r^2/2m + lambda^2 k/2 is O(lambda^3).
+    kind: approximation
+    given:
+      p_th: "sqrt(m*r0**3*subs(diff(V, r), r, r0))"
+      U: "p_th**2/(2*m*r**2) + V"
+      kk: "subs(diff(U, r, 2), r, r0)"
+    lhs: "p_r**2/(2*m) + U - subs(U, r, r0)"
+    rhs: "p_r**2/(2*m) + (r - r0)**2*kk/2"
+    small: r
+    at: r0
+    order: 2
   - id: action
     kind: identity
     text: "We have for the action variable J = 2 pi eps sqrt(m/k)"
