@@ -11,6 +11,8 @@ line wins over the table, and the table over the built-in defaults (harness.sett
     samples = 100            # valid sample points per claim
     seed = 0
     backend = "both"         # sympy, maxima or both
+    executor = "local"       # or "dask" (harness.dask_executor)
+    scheduler = "tcp://scheduler.example:8786"   # with executor = "dask": a Dask scheduler, else a LocalCluster
     json = "reports/results.json"    # reports `run` writes without being asked
     junit = "reports/junit.xml"
     html = "reports/html"
@@ -26,7 +28,7 @@ from pathlib import Path
 
 import jsonschema
 
-from harness.settings import BACKEND_CHOICES
+from harness.settings import BACKEND_CHOICES, EXECUTOR_CHOICES
 
 FILE_NAME = "pyproject.toml"
 PATH_KEYS = ("json", "junit", "html", "cache_dir")  # one path each, relative to the pyproject.toml
@@ -41,6 +43,8 @@ SCHEMA = {
         "samples": {"type": "integer", "minimum": 1, "maximum": 100_000},
         "seed": {"type": "integer"},
         "backend": {"enum": list(BACKEND_CHOICES)},
+        "executor": {"enum": list(EXECUTOR_CHOICES)},
+        "scheduler": {"type": "string", "minLength": 1},
         **{key: _PATH for key in PATH_KEYS},
     },
 }

@@ -2,6 +2,10 @@
 
 A worker that crashes, hangs or runs out of memory costs its own claim only:
 the claim is reported as an error or as inconclusive and the run goes on.
+
+The runner consults the verdict cache, then hands the claims it does not have to an executor
+(`Executor`): `LocalExecutor`, the default, forks the workers on this machine; another executor
+(harness.dask_executor) sends the claims elsewhere and, there, checks each with a LocalExecutor.
 """
 
 from __future__ import annotations
@@ -15,7 +19,7 @@ import time
 import traceback
 from collections import deque
 from multiprocessing.connection import wait
-from typing import Any, Callable
+from typing import Any, Callable, Protocol
 
 from harness.backends import WorkerSlots, resolve
 from harness.cache import ResultCache, claim_key, run_context, worth_keeping
@@ -30,6 +34,7 @@ from harness.report.mathml import claim_math
 from harness.settings import Settings
 
 MEMORY_LIMIT = 6 * 1024 ** 3  # bytes of address space per worker
+ORPHAN_CPU_FACTOR = 2  # CPU seconds a worker may spend, in timeouts (plus 30 s)
 MAX_RESULT_TEXT = 10_000  # characters of each text a worker reports (a printed expression can be huge)
 
 
@@ -114,8 +119,22 @@ def _cut_texts(value):
     return value
 
 
+def _cpu_backstop(timeout):
+    """A CPU-time limit the parent's wall-clock timeout never lets a worker reach (one thread spends no more
+    CPU than wall time), so that a worker whose parent is killed outright (a Dask worker, a run killed by CI)
+    stops there instead of running on."""
+    try:
+        cpu = int(timeout * ORPHAN_CPU_FACTOR) + 30
+        hard = resource.getrlimit(resource.RLIMIT_CPU)[1]
+        cpu = cpu if hard == resource.RLIM_INFINITY else min(cpu, hard)
+        resource.setrlimit(resource.RLIMIT_CPU, (cpu, cpu))
+    except (ValueError, OverflowError, OSError):  # an infinite timeout, a limit this process may not set
+        pass
+
+
 def _worker(connection, claim, settings):
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+    _cpu_backstop(settings.timeout)
     start = time.perf_counter()
     try:
         result = record(claim, check_claim(claim, settings), time.perf_counter() - start, settings.backends)
@@ -125,25 +144,58 @@ def _worker(connection, claim, settings):
     connection.close()
 
 
+Report = Callable[[int, dict, bool], None]  # (index of the claim, its record, clean: the record may be kept)
+
+
+class Executor(Protocol):
+    """Where the claims the verdict cache does not have are checked.
+
+    check() checks each (index, claim) pair and calls report(index, record, clean) once per pair, in any
+    order, in the calling thread, and returns when every pair has been reported. The record is `record()`'s;
+    clean says that the claim's worker ended by itself (not timed out, not dead), so that the cache may
+    keep it. A claim that cannot be checked (its worker died, its machine is gone) is reported too, as
+    an error that is not clean: no claim is lost, none is reported twice. The verdicts must not depend
+    on the executor: a claim is decided by check_claim(claim, settings), seeded by its global id and the
+    run's seed, in a forked worker with the timeout and MEMORY_LIMIT.
+    """
+
+    def check(self, claims: list[tuple[int, Claim]], settings: Settings, jobs: int, report: Report) -> None: ...
+
+
+class LocalExecutor:
+    """Forked workers on this machine, at most `jobs` at a time, each lent the long-lived backend
+    processes (a Maxima) of its job slot. slots: kept by the caller across runs (at least `jobs` of them);
+    by default each check() starts its own and stops them at the end."""
+
+    def __init__(self, slots: WorkerSlots | None = None):
+        self.slots = slots
+
+    def check(self, claims: list[tuple[int, Claim]], settings: Settings, jobs: int, report: Report) -> None:
+        owned = self.slots is None
+        slots = WorkerSlots(settings.backends, max(1, jobs)) if self.slots is None else self.slots
+        pool = _Pool(settings, max(1, jobs), slots, report)
+        try:
+            pool.run(claims)
+        finally:
+            pool.stop(owned)
+
+
 def run_claims(claims: list[Claim], settings: Settings, jobs: int = 1, on_done: Callable[[dict], Any] | None = None,
-               slots: WorkerSlots | None = None, cache: ResultCache | None = None) -> list[dict]:
+               slots: WorkerSlots | None = None, cache: ResultCache | None = None,
+               executor: Executor | None = None) -> list[dict]:
     """Results in the order of `claims`. on_done(result) is called as each claim finishes.
 
-    slots: backend processes kept by the caller across calls (at least `jobs` of them); by default
-    the run starts its own and stops them at the end. cache: results are reused from it and kept in it.
+    slots: backend processes kept by the caller across calls (at least `jobs` of them), for the default
+    executor; by default the run starts its own and stops them at the end. cache: results are reused from
+    it and kept in it; what it has is never handed to the executor. executor: LocalExecutor by default.
     """
     settings = resolve(settings)
     results = _Results(claims, settings, cache, on_done)
     to_check = [(i, c) for i, c in enumerate(claims) if results.items[i] is None]
     if to_check:
-        owned = slots is None
-        pool = _Pool(settings, max(1, jobs), WorkerSlots(settings.backends, max(1, jobs)) if owned else slots, results)
-        try:
-            pool.run(to_check)
-        finally:
-            pool.stop(owned)
+        (executor or LocalExecutor(slots)).check(to_check, settings, max(1, jobs), results.add)
     done = [r for r in results.items if r is not None]
-    assert len(done) == len(claims), "the pool returns when every claim has its result"
+    assert len(done) == len(claims), "the executor reports every claim it is given"
     return done
 
 
@@ -164,6 +216,7 @@ class _Results:
 
     def add(self, index, result, clean):
         """clean: the worker ended by itself, so the result may be kept."""
+        assert self.items[index] is None, "each claim is reported once"
         self.items[index] = result
         if clean and self.cache is not None and worth_keeping(result):
             self.cache.put(self.keys[index], result)
@@ -197,8 +250,8 @@ class _Running:
 class _Pool:
     """At most `jobs` forked workers, each lent the backend processes of its slot."""
 
-    def __init__(self, settings, jobs, slots, results):
-        self.settings, self.slots, self.results = settings, slots, results
+    def __init__(self, settings, jobs, slots, report):
+        self.settings, self.slots, self.report = settings, slots, report
         self.context = multiprocessing.get_context("fork")
         self.free_slots = list(range(jobs))
         self.running = {}  # connection -> _Running
@@ -251,7 +304,7 @@ class _Pool:
     def finish(self, r, result, clean):
         self.slots.returned(r.slot, clean)
         self.free_slots.append(r.slot)
-        self.results.add(r.index, result, clean)
+        self.report(r.index, result, clean)
 
     def stop(self, owned):
         """Kill what still runs (an interrupted run); close the slots if the run started them."""

@@ -38,3 +38,4 @@ CACHE_DIRECTORY = ".claimcheck_cache"      # the verdict cache, at the project r
 CACHE_DIRECTORY_ENV = "CLAIMCHECK_CACHE_DIR"  # names another folder, for the CLI and the pytest plugin
 DEFAULT_JOBS = 1
 DEFAULT_BACKEND = "both"
+EXECUTOR_CHOICES = ("local", "dask")  # where `run` checks the claims (the first, the default): here, or on Dask

@@ -21,6 +21,7 @@ LAYERS = [
     ("harness.engine", "harness.cache"),
     ("harness.report",),
     ("harness.runner",),
+    ("harness.dask_executor",),  # beside the runner, on top of it: it checks each claim with runner.LocalExecutor
     ("harness.cli", "harness.pytest_plugin"),
 ]
 # Third-party packages a layer must not need: the language is loaded by `lint`, which computes nothing.

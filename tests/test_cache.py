@@ -24,7 +24,7 @@ DOCUMENT = {
         {"id": "square", "kind": "identity", "text": "the square of a sum",
          "lhs": "(x + a)**2", "rhs": "x**2 + 2*a*x + a**2"},
         {"id": "square-wrong", "kind": "identity", "text": "the same without the cross term",
-         "lhs": "(x + a)**2", "rhs": "x**2 + a**2", "expect": False, "erratum": "the cross term is lost",
+         "lhs": "(x + a)**2", "rhs": "x**2 + a**2", "expect": False, "erratum": "the cross term is lost", "consequence": "result",
          "corrects": "square"},
     ],
 }

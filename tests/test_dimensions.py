@@ -22,7 +22,7 @@ claims:
     kind: identity
     text: m g h is an energy
     lhs: "m*g*h"
-    rhs: "h*m*g"
+    rhs: "m*(g*h + g*h)/2"
   - id: energy-plus-force
     kind: identity
     text: m g h + m g, true as algebra
@@ -36,6 +36,7 @@ PRINTED_WRONG = """\
     lhs: "m*g + h"
     rhs: "h + g*m"
     expect: false
+    consequence: step
     erratum: the sum of a force and a length
 """
 

@@ -65,7 +65,8 @@ def test_the_loader_validates_with_draft_07():
     erratum = {"id": "a", "kind": "identity", "text": "t", "lhs": "1", "rhs": "1", "expect": False}
     errors = list(jsonschema.Draft7Validator(shipped()).iter_errors(
         {"source": {"document": "d", "chapter": 1, "problem": "1", "page": 1}, "claims": [erratum]}))
-    assert [e.message for e in errors] == ["'erratum' is a required property"], "if/then works in draft-07"
+    assert sorted(e.message for e in errors) == ["'consequence' is a required property",
+                                                 "'erratum' is a required property"], "if/then works in draft-07"
 
 
 def vscode_settings():

@@ -73,6 +73,7 @@ claims:
     lagrangian: "m*x_dot**2/2 - k*x**2/2"
     equations: ["m*x_ddot + k*x = 1"]
     expect: false
+    consequence: step
     erratum: "the right-hand side is 0, not 1"
   - id: eom-corrected
     kind: equations-of-motion

@@ -34,6 +34,7 @@ claims:
     lhs: "(a - b)**2"
     rhs: "a**2 - b**2"
     expect: false
+    consequence: step
     erratum: the cross term -2ab is missing
   - id: chain-wrong
     kind: derivation

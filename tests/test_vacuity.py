@@ -147,6 +147,7 @@ REAL = {
     lhs: "A*B"
     rhs: "B*A"
     expect: false
+    consequence: step
     erratum: matrices do not commute
 """,
     "numbers-differ": """\
@@ -207,6 +208,7 @@ def test_a_false_claim_is_not_vacuous(tmp_path):
     lhs: v
     rhs: "a + b"
     expect: false
+    consequence: step
     erratum: a product is not a sum
 """}))
     assert claim_finding(problem.claims[0]) is None

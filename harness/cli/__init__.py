@@ -31,6 +31,7 @@ from harness.settings import (
     DEFAULT_BACKEND,
     DEFAULT_JOBS,
     DEFAULTS,
+    EXECUTOR_CHOICES,
     Settings,
     backend_title,
 )
@@ -138,7 +139,7 @@ class _Jobs(click.ParamType):
 _CONFIGURED = {
     "run": {"paths": "paths", "jobs": "jobs", "timeout": "timeout", "samples": "samples", "seed": "seed",
             "backend": "backend", "json": "json_path", "junit": "junit_path", "html": "html_dir",
-            "cache_dir": "cache_dir"},
+            "cache_dir": "cache_dir", "executor": "executor", "scheduler": "scheduler"},
     "lint": {"paths": "paths"},
     "explain": {"paths": "paths", "timeout": "timeout", "samples": "samples", "seed": "seed", "backend": "backend"},
     "cache": {},
@@ -194,7 +195,11 @@ def main(ctx, color):
 @_backend_option
 @_cache_dir_option
 @click.option("--no-cache", is_flag=True, help="Check every claim again; neither read nor write the cache.")
-def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, patterns, kind, backend, cache_dir, no_cache):
+@click.option("--executor", type=click.Choice(EXECUTOR_CHOICES), default=EXECUTOR_CHOICES[0], show_default=True,
+              help="local: forked workers here; dask: a Dask cluster (the README's Beyond one machine).")
+@click.option("--scheduler", metavar="ADDRESS", help="With --executor dask: its scheduler (default: a LocalCluster).")
+def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, patterns, kind, backend, cache_dir, no_cache,
+        executor, scheduler):
     """Check the claims under PATHS (default: problems/)."""
     from harness import backends
     from harness.report import json_report as reports
@@ -214,8 +219,9 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
         _nothing_selected(problems, patterns, kind)
     settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=chosen)
     start = time.perf_counter()
-    with _opened_cache(cache_dir, no_cache) as cache, _hypothesis_home(cache), _progress(len(claims)) as done:
-        results = run_claims(claims, settings, jobs, cache=cache, on_done=done)
+    with _opened_cache(cache_dir, no_cache) as cache, _hypothesis_home(cache), \
+            _executor(executor, scheduler) as chosen_executor, _progress(len(claims)) as done:
+        results = run_claims(claims, settings, jobs, cache=cache, on_done=done, executor=chosen_executor)
     seconds = time.perf_counter() - start
     unchecked = sum(len(p.unchecked) for p in problems)
     report = reports.json_report(results, settings=settings, seconds=seconds, unchecked=unchecked, notice=notice)
@@ -228,6 +234,19 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
         err.print(Text(printable(f"HTML report: {write_html(html_dir, report)}", keep="")), soft_wrap=True)
     _print_summary(results, report["summary"], seconds, notice)
     sys.exit(0 if report["summary"]["mismatches"] == 0 else 1)
+
+
+def _executor(name, scheduler):
+    """None (the local executor), or a Dask executor (its errors are usage errors: harness.dask_executor)."""
+    if name != "dask":  # a scheduler from the table is for the dask executor only; on the command line, an error
+        if scheduler and click.get_current_context().get_parameter_source("scheduler").name == "COMMANDLINE":
+            raise click.BadParameter("a scheduler is for --executor dask", param_hint="--scheduler")
+        return contextlib.nullcontext()
+    try:  # an optional extra; it connects when the run starts, so that a bad address fails before any claim
+        from harness.dask_executor import DaskExecutor
+        return DaskExecutor(scheduler)
+    except ImportError as exc:
+        raise click.UsageError(f"--executor dask needs distributed (pip install 'claimcheck[dask]'): {exc}") from None
 
 
 @contextlib.contextmanager
@@ -409,17 +428,27 @@ def _read_report(path):
 
 @main.command()
 @click.argument("paths", nargs=-1, type=click.Path())
-def lint(paths):
-    """Validate the specs under PATHS, and their dimensions, without checking them."""
+@click.option("--strict", is_flag=True, help="Exit 1 when a claim checks nothing (a vacuous claim), not only warn.")
+def lint(paths, strict):
+    """Validate the specs under PATHS, and their dimensions, without checking them; warn of vacuous claims."""
     problems = _load(paths)
     n = sum(len(p.claims) for p in problems)
     if not n:
         _nothing_selected(problems, None, None)
     errors = _dimension_errors(problems)
+    from harness.language.vacuity import library_findings
+    vacuous = library_findings(problems)
+    for finding in vacuous:  # in the style of the dimension warnings
+        err.print(Text("vacuous claim ", style="yellow") + Text(f"{finding.claim.file}: {finding.claim.id}: "
+                                                               f"{finding.detail}: it checks nothing"), soft_wrap=True)
     if errors:
         err.print(f"{errors} claim(s) expected to hold are dimensionally inconsistent")
+    if vacuous and strict:
+        err.print(f"{len(vacuous)} claim(s) check nothing (--strict)")
+    if errors or (vacuous and strict):
         sys.exit(1)
-    out.print(f"{len(problems)} file(s), {n} claim(s): all valid")
+    out.print(f"{len(problems)} file(s), {n} claim(s): all valid" + (f"; {len(vacuous)} claim(s) check nothing "
+                                                                      "(warnings)" if vacuous else ""))
 
 
 def _dimension_errors(problems):

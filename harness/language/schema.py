@@ -18,6 +18,7 @@ from harness.language.errors import SpecError
 from harness.language.fields import EXPR
 from harness.language.kinds import all_kinds
 from harness.language.symbols import FLAGS, NAME_SCHEMA
+from harness.language.verdicts import CONSEQUENCES
 
 SHIPPED = Path(__file__).with_name("claim.schema.json")
 # Draft-07, the newest draft the YAML language server (VS Code, vim, Emacs...) supports: the schema
@@ -48,6 +49,8 @@ COMMON_CLAIM_FIELDS = {
     "note": {"type": "string"},
     "expect": {"type": "boolean", "default": True, "description": "false: the source is wrong here"},
     "erratum": {"type": "string", "minLength": 1, "description": "what is wrong in the source"},
+    "consequence": {"enum": list(CONSEQUENCES),
+                    "description": "of an erratum: " + "; ".join(f"{k}: {v}" for k, v in CONSEQUENCES.items())},
     "corrects": {"type": "string", "description": "id of the printed claim this one corrects"},
     "where": {"type": "array", "items": {"type": "string"},
               "description": "conditions: assumptions for the symbolic check, a filter for sampling"},
@@ -55,8 +58,13 @@ COMMON_CLAIM_FIELDS = {
               "description": "name -> expression, substituted first"},
 }
 REQUIRED_CLAIM_FIELDS = ["id", "kind", "text"]
-ERRATUM_RULE = {"if": {"properties": {"expect": {"const": False}}, "required": ["expect"]},
-                "then": {"required": ["erratum"]}}
+# An erratum says what is wrong and what follows from it; only an erratum has a consequence.
+ERRATUM_RULES = {"allOf": [
+    {"if": {"properties": {"expect": {"const": False}}, "required": ["expect"]},
+     "then": {"required": ["erratum", "consequence"]}},
+    {"if": {"required": ["consequence"]},
+     "then": {"properties": {"expect": {"const": False}}, "required": ["expect"]}},
+]}
 
 BASE = {
     "type": "object",
@@ -92,7 +100,7 @@ def kind_schema(kind):
     properties.update({name: f.schema() for name, f in kind.fields.items()})
     required = REQUIRED_CLAIM_FIELDS + [name for name, f in kind.fields.items() if f.required]
     return {"type": "object", "additionalProperties": False, "properties": properties,
-            "required": required, **ERRATUM_RULE, "description": kind.summary}
+            "required": required, **ERRATUM_RULES, "description": kind.summary}
 
 
 def full_schema():
@@ -142,7 +150,9 @@ def _describe(error):
         hint = f"did you mean {close[0]!r}?" if close else f"allowed fields: {', '.join(known)}"
         return f"unknown field {name!r}", hint, name
     if error.validator == "required":
-        return error.message.replace("is a required property", "is required"), None, None
+        hint = ("only an erratum (expect: false, with its erratum) has a consequence"
+                if error.message.startswith("'expect'") and "consequence" in error.instance else None)
+        return error.message.replace("is a required property", "is required"), hint, None
     if error.validator == "pattern" and error.path and error.path[-1] == "id":
         return f"id {error.instance!r} is not a lowercase slug", "use lowercase letters, digits and -", None
     return error.message, None, None

@@ -32,6 +32,14 @@ MEANINGS = {
 }
 
 
+# What follows from an erratum (a claim with `expect: false`), in the order a reader wants them.
+CONSEQUENCES = {
+    "result": "the text's answer, or a conclusion it states, is wrong",
+    "step": "an intermediate line is wrong, but the text's result is right (corrected later, or two slips cancel)",
+    "rounding": "a number rounded or truncated past what the data justify, or a sign convention",
+}
+
+
 def is_ok(expect: bool, verdict: Verdict) -> bool:
     return verdict in HOLDS if expect else verdict == Verdict.REFUTED
 

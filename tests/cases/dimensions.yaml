@@ -50,6 +50,7 @@ claims:
     lhs: "diff(V(x), x)"
     rhs: "m*g"
     expect: false
+    consequence: step
     erratum: "not true either: a test of a derivative's dimension"
     test: {verdict: refuted, dimensions: consistent}
   - id: identity-derivative-wrong
@@ -58,6 +59,7 @@ claims:
     lhs: "diff(V(x), x)"
     rhs: "V(x)"
     expect: false
+    consequence: step
     erratum: "dV/dx is a force, not an energy"
     test: {verdict: refuted, dimensions: "M L/T^2"}
   - id: given-declared
@@ -126,6 +128,7 @@ claims:
     g: "p*x"
     equals: "x*k*l"
     expect: false
+    consequence: step
     erratum: "[x, p x] = x, a length"
     test: {verdict: refuted, dimensions: "[f, g] = equals: L is expected, k*l*x has M L^2/T^2"}
   - id: poisson-bracket-inconsistent-function
@@ -257,6 +260,7 @@ claims:
     lhs: ["x", "p"]
     rhs: ["p", "x"]
     expect: false
+    consequence: step
     erratum: a test of entry-by-entry dimensions
     test: {verdict: refuted, dimensions: "lhs = rhs, entry 1: x has L, p has M L/T"}
   - id: equations-of-motion-equation-of-two-dimensions
@@ -265,6 +269,7 @@ claims:
     lagrangian: "m*x_dot**2/2 - k*x**2/2"
     equations: ["m*x_ddot = -k"]
     expect: false
+    consequence: step
     erratum: "m x'' = -k x"
     test: {verdict: refuted, dimensions: "equations[1]: the two sides: m*x_ddot has M L/T^2, -k has M/T^2"}
   - id: nested-integral

@@ -17,6 +17,7 @@ claims:
     text: dz - y dx is not integrable
     pfaffian: {z: 1, x: "-y", y: 0}
     expect: false
+    consequence: step
     erratum: (test) dz - y dx is the standard nonintegrable contact form
     test: {verdict: refuted}
   - id: rolling-disk
@@ -26,6 +27,7 @@ claims:
       - {X: 1, phi: "-a*sin(theta)"}
       - {Y: 1, phi: "a*cos(theta)"}
     expect: false
+    consequence: step
     erratum: (test) the rolling disk is the standard nonholonomic example
     test: {verdict: refuted}
   - id: rolling-disk-nonholonomic

@@ -176,6 +176,7 @@ claims:
     text: "d theta - x da = 0 is not integrable, its coefficients in LaTeX"
     pfaffian: {theta: {tex: '1'}, a: {tex: '-x'}, x: 0}
     expect: false
+    consequence: step
     erratum: (test) the contact form is the standard nonintegrable one
     test: {verdict: refuted}
   - id: eps-delta-latex

@@ -10,6 +10,7 @@ claims:
     kind: identity
     text: d(f^2)/dx = 2 df/dx (false)
     expect: false
+    consequence: step
     erratum: the factor f is missing
     lhs: "diff(f**2, x)"
     rhs: "2*diff(f, x)"
@@ -17,12 +18,14 @@ claims:
     kind: derivation
     text: sin(x + y) = sin x cos y + cos x sin y = sin x + sin y (false at the second step)
     expect: false
+    consequence: step
     erratum: the second step drops the cosines
     steps: ["sin(x + y)", "sin(x)*cos(y) + cos(x)*sin(y)", "sin(x) + sin(y)"]
   - id: integer-wrong
     kind: identity
     text: n^2 >= n means n^2 = n (false)
     expect: false
+    consequence: step
     erratum: only for n = 0 and n = 1
     lhs: "n**2"
     rhs: n

@@ -41,6 +41,7 @@ claims:
     lhs: "diff(Ls, s)"
     rhs: "Lq*diff(g, s)"
     expect: false
+    consequence: step
     erratum: >-
       L depends on s_j also through the velocities, since q._i = sum_k dq_i/ds_k s._k + dq_i/dt depends on s;
       the chain rule gives dL/ds_j = sum_i (dL/dq_i dq_i/ds_j + dL/dq._i dq._i/ds_j). The printed form drops the
@@ -88,6 +89,7 @@ claims:
       - "Dt(Lqd*diff(g, s)) - Lq*diff(g, s)"
       - "(Dt(Lqd) - Lq)*diff(g, s)"
     expect: false
+    consequence: step
     erratum: >-
       The first step uses the wrong dL/ds_j (see ds-printed): d/dt dL/ds._j - dL/ds_j = d/dt[sum_i dL/dq._i dq_i/ds_j]
       - sum_i dL/dq_i dq_i/ds_j - sum_i dL/dq._i dq._i/ds_j. The second step is also wrong (see pull-out-printed):
@@ -105,6 +107,7 @@ claims:
     lhs: "Dt(Lqd*diff(g, s)) - Lq*diff(g, s)"
     rhs: "(Dt(Lqd) - Lq)*diff(g, s)"
     expect: false
+    consequence: step
     erratum: >-
       dq_i/ds_j depends on time (through s and t), so it cannot be taken out of d/dt: the product rule leaves the
       extra term sum_i dL/dq._i d/dt(dq_i/ds_j).

@@ -19,6 +19,7 @@ claims:
     lhs: "m*(r*omega)**2/2"
     rhs: "m*x_dot**2/2 + (m*r**2/2)*omega**2/2"
     expect: false
+    consequence: result
     erratum: >-
       The kinetic energy omits the rotation of the disk. A uniform disk rolling without slipping has
       T = m v^2/2 + (1/2)(m r^2/2) omega^2 = (3/4) m r^2 omega^2 = (3/4) m x'^2, not m (r omega)^2/2.

@@ -29,6 +29,7 @@ claims:
       Printed to 10 m/s: absolute tolerance 5. The OCR keeps the decimals of 6.67e-11 on the same
       line, so the radius is read as printed, 6e6 m (not 6.4e6).
     expect: false
+    consequence: rounding
     erratum: >-
       With the printed inputs G = 6.67e-11, M = 6e24 kg, r = 6e6 m, v = sqrt(2GM/r) = 1.155e4 m/s (11.5 km/s),
       not 1.118e4; 1.118e4 m/s needs r = 6.4e6 m, close to the Earth's radius 6.37e6 m.

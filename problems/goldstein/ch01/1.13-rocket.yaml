@@ -104,6 +104,7 @@ claims:
     value: 296
     abs_tolerance: 0.5
     expect: false
+    consequence: rounding
     erratum: >-
       With v' = 2.07 km/s the ratio is exp(11788/2070) = 297.3, so 297, not 296 (with the unrounded
       6800 ft/s = 2072.6 m/s it would be 295.1).

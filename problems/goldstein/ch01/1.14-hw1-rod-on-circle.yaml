@@ -72,6 +72,7 @@ claims:
     lhs: "Dt(l/2*sin(theta)*sin(phi))"
     rhs: "(sin(phi)*cos(theta)*theta_dot + sin(theta)*cos(phi)*phi_dot)/2"
     expect: false
+    consequence: step
     erratum: >-
       The factor l is missing: with y = (l/2) sin(theta) sin(phi), y' = (l/2)(sin(phi) cos(theta) theta'
       + sin(theta) cos(phi) phi'). A typo only: the next line squares y' with the right factor l^2/4.

@@ -52,6 +52,7 @@ claims:
       - "Dt(l/2*sin(theta)*sin(phi))"
       - "Dt(l/2*cos(theta))"
     expect: false
+    consequence: step
     erratum: >-
       The factor l is missing from y' (it is not even a velocity): with y = (l/2) sin theta sin phi,
       y' = (l/2)(sin phi cos theta theta' + sin theta cos phi phi'). A typo only: the next line squares y' with

@@ -134,6 +134,7 @@ claims:
       - "2*m*sig*r*sin(theta)*(r*cos(theta)*theta_dot + r_dot*sin(theta))"
       - "EL(Us, phi)"
     expect: false
+    consequence: step
     erratum: >-
       Sign slip in the sigma term: (-2m sigma vy)(-r sin theta sin phi) + (2m sigma vx)(r sin theta cos phi)
       = +2 m r sin theta sigma (vy sin phi + vx cos phi), but the text writes -2 m r sin theta sigma [...] in three

@@ -42,6 +42,7 @@ claims:
     value: 9.13
     abs_tolerance: 0.005
     expect: false
+    consequence: rounding
     erratum: "The printed expression evaluates to 9.1396 eV, which rounds to 9.14 eV, not 9.13 eV."
   - id: kinetic-energy-corrected
     kind: value

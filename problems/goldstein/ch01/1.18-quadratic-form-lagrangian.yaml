@@ -29,6 +29,7 @@ claims:
       - "-(-K*b*y - K*c*y)"
       - "K*(b*x + c*y)"
     expect: false
+    consequence: step
     erratum: "dL'/dy = -K b x - K c y: the middle expression has -K b y where -K b x belongs; the result K(bx + cy) is right."
   - id: y-potential-partial-corrected
     kind: derivation
@@ -49,6 +50,7 @@ claims:
     lhs: ["diff(L, x_dot)", "Dt(diff(L, x_dot))"]
     rhs: ["m*(b*x_dot + c*y_dot)", "m*(b*x_ddot + c*y_ddot)"]
     expect: false
+    consequence: step
     erratum: "In the y part the derivatives are with respect to y', not x': dL'/dy' = m(b x' + c y'); dL'/dx' = m(a x' + b y')."
   - id: y-velocity-partial-corrected
     kind: identity
@@ -77,6 +79,7 @@ claims:
       y: "-K*x = m*x_ddot"
       x: "-K*y = -m*y_ddot"
     expect: false
+    consequence: result
     erratum: "With a = 0 = c the equations are -K x = m x'' and -K y = m y'' (from -K b y = m b y''); the printed -K y = -m y'' has the wrong sign (it would be an unstable motion)."
   - id: case-a-c-zero-corrected
     kind: equations-of-motion
@@ -98,6 +101,7 @@ claims:
       x: "-K*x = m*x_ddot"
       y: "-K*y = -m*y_ddot"
     expect: false
+    consequence: result
     erratum: "With b = 0, c = -a the y equation is -K(-a y) = m(-a y''), i.e. -K y = m y''; the printed -K y = -m y'' has the wrong sign."
   - id: case-b-zero-corrected
     kind: equations-of-motion
@@ -137,6 +141,7 @@ claims:
     lhs: "det(Matrix([[a, b], [b, c]]))"
     rhs: 0
     expect: false
+    consequence: result
     erratum: >-
       Reversed: det((a, b), (b, c)) = ac - b^2, so the matrix is nonsingular exactly because b^2 - ac != 0 (and
       singular when b^2 = ac). The condition is what makes (x, y) -> (u, v) an invertible point transformation.

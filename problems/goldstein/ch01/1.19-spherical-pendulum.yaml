@@ -47,6 +47,7 @@ claims:
       - "Dt(m*l**2*sin(theta)**2*phi_dot)"
       - "m*l**2*sin(theta)**2*phi_ddot + 2*phi_dot*m*l**2*sin(theta)*cos(theta)"
     expect: false
+    consequence: result
     erratum: "d/dt(m l^2 sin^2 theta phi') = m l^2 sin^2 theta phi'' + 2 m l^2 sin theta cos theta theta' phi': the factor theta' is missing from the second term (here and in the final equation)."
   - id: phi-pieces-corrected
     kind: derivation
@@ -65,6 +66,7 @@ claims:
       - "m*l**2*sin(theta)*phi_dot**2*cos(theta) + m*g*l*sin(theta) - m*l**2*theta_ddot = 0"
       - "m*l**2*sin(theta)**2*phi_ddot + 2*phi_dot*m*l**2*sin(theta)*cos(theta) = 0"
     expect: false
+    consequence: result
     erratum: "The phi equation lacks the factor theta' in its second term: m l^2 sin^2 theta phi'' + 2 m l^2 sin theta cos theta theta' phi' = 0. The theta equation is right."
   - id: equations-of-motion-corrected
     kind: equations-of-motion

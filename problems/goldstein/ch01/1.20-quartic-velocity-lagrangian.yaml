@@ -22,6 +22,7 @@ claims:
     lhs: "diff(L, x_dot)"
     rhs: "m**2*x_dot**3/3 + 2*m*x_dot*V"
     expect: false
+    consequence: step
     erratum: "With the text's L (-m x'^2 V) the derivative is m^2 x'^3/3 - 2 m x' V; the printed +2 m x' V is the derivative of the problem's original L (+m x'^2 V)."
   - id: dl-dxdot-corrected
     kind: identity
@@ -37,6 +38,7 @@ claims:
     lhs: "Dt(m**2*x_dot**3/3 + 2*m*x_dot*V)"
     rhs: "m**2*x_dot**2*x_ddot + 2*m*V*x_ddot"
     expect: false
+    consequence: step
     erratum: "d/dt [2 m x' V(x)] = 2 m V x'' + 2 m V'(x) x'^2: the term 2 m V' x'^2 from the time dependence of V(x(t)) is dropped."
   - id: ddt-dl-dxdot-corrected
     kind: identity
@@ -51,6 +53,7 @@ claims:
     lagrangian: "m**2*x_dot**4/12 - m*x_dot**2*V - V**2"
     equations: ["m*x_dot**2*diff(V, x) + 2*V*diff(V, x) + m**2*x_dot**2*x_ddot + 2*m*V*x_ddot = 0"]
     expect: false
+    consequence: step
     erratum: >-
       The two slips above cancel into the equation of motion of the problem's original Lagrangian
       L = m^2 x'^4/12 + m x'^2 V - V^2, not of the text's L with -m x'^2 V, whose equation is

@@ -100,6 +100,7 @@ claims:
     rhs: 0
     where: ["r_dot != 0"]
     expect: false
+    consequence: result
     erratum: >-
       The reduced Lagrangian is not conserved: along the motion its derivative is -2 m2 g r', not 0. The first
       integral is the energy E = (1/2)(m1 + m2) r'^2 + l^2/(2 m1 r^2) + m2 g r (plus sign on the gravity term),
@@ -118,6 +119,7 @@ claims:
     lhs: "(m1 + m2)*rdd - lz**2/(m1*r**3) - m2*g"
     rhs: 0
     expect: false
+    consequence: result
     erratum: "This contradicts the equation of motion derived just before, (m1 + m2) r'' - l^2/(m1 r^3) + m2 g = 0: the sign of m2 g is wrong, a consequence of differentiating the Lagrangian instead of the energy."
 unchecked:
   - text: "The generalized coordinates for the system are theta, the angle m1 moves round on the table, and r the length of the string from the hole to m1."

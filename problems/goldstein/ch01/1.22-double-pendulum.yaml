@@ -36,6 +36,7 @@ claims:
     lhs: "m1*l1*theta1_dot**2/2 + m1*g*l1*cos(theta1)"
     rhs: "m1*l1**2*theta1_dot**2/2 - (-m1*g*l1*cos(theta1))"
     expect: false
+    consequence: step
     erratum: "T1 - V1 = (1/2) m1 l1^2 theta1'^2 + m1 g l1 cos theta1: the length l1 is not squared in L1 (the slip recurs in the sum L1 + L2 and is corrected silently in the simplified L)."
   - id: l1-corrected
     kind: identity
@@ -78,6 +79,7 @@ claims:
       - "m2/2*(l1**2*theta1_dot**2 + l2**2*theta2_dot**2 + 2*l1*l2*cos(theta1 - theta2)*theta1_dot*theta2_dot) + m2*g*(l1*cos(theta1) + l2*cos(theta2)) + m1*l1*theta1_dot**2/2 + m1*g*l1*cos(theta1)"
       - "(m1 + m2)*l1**2*theta1_dot**2/2 + m2*l1*l2*cos(theta1 - theta2)*theta1_dot*theta2_dot + m2*l2**2*theta2_dot**2/2 + (m1 + m2)*g*l1*cos(theta1) + m2*g*l2*cos(theta2)"
     expect: false
+    consequence: step
     erratum: "The unsimplified sum carries the slip of L1 (l1 instead of l1^2 in (1/2) m1 l1^2 theta1'^2); the simplified Lagrangian after it is right."
   - id: lagrangian-sum-corrected
     kind: derivation
@@ -96,6 +98,7 @@ claims:
     lhs: ["diff(L, theta1)", "diff(L, theta1_dot)"]
     rhs: ["-m2*l1*l2*sin(theta1 - theta2)*theta1_dot*theta2_dot - (m1 + m2)*g*l1*sin(theta1)", "(m1 + m2)*l2**2*theta1_dot + m2*l1*l2*cos(theta1 - theta2)*theta2_dot"]
     expect: false
+    consequence: step
     erratum: "dL/dtheta1' = (m1 + m2) l1^2 theta1' + m2 l1 l2 cos(theta1 - theta2) theta2': l1^2, not l2^2 (the next line has l1^2 again). dL/dtheta1 is right."
   - id: theta1-partials-corrected
     kind: identity
@@ -131,6 +134,7 @@ claims:
     lhs: "EL(L, theta1)"
     rhs: "(m1 + m2)*g*l1*sin(theta1) + (m1 + m2)*l2**2*theta1_ddot + m2*l1*l2*cos(theta1 - theta2)*theta2_ddot + theta2_dot**2*m2*l2*l1*sin(theta1 - theta2)"
     expect: false
+    consequence: step
     erratum: "The coefficient of theta1'' is (m1 + m2) l1^2, not (m1 + m2) l2^2; the final equation, after dividing by l1, has the right (m1 + m2) l1 theta1''."
   - id: theta1-euler-lagrange-corrected
     kind: identity

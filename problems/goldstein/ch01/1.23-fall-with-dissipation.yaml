@@ -17,6 +17,7 @@ claims:
     dissipation: "k*z_dot**2/2"
     equations: ["m*z_ddot - m*g + k*z_dot = 0"]
     expect: false
+    consequence: rounding
     erratum: >-
       With L = m z'^2/2 - m g z (z measured upward) the Euler-Lagrange equation is m z'' + m g + k z' = 0;
       the printed equation, and the terminal velocity +mg/k that follows, hold only for z measured downward,

@@ -63,6 +63,7 @@ claims:
     lhs: "-dot(Ff, v)"
     rhs: "-2*Fdis"
     expect: false
+    consequence: step
     erratum: >-
       The sign is wrong: the work done by the system against friction is dW_f = -F_f . dr = -F_f . v dt
       = (k_x v_x^2 + k_y v_y^2 + k_z v_z^2) dt = +2 F_dis dt (Goldstein's eq. for dW_f), positive, as the next line of the

@@ -67,6 +67,7 @@ claims:
     lhs: "v*Dt(u)"
     rhs: "Dt(u*v) - v*Dt(u)"
     expect: false
+    consequence: step
     erratum: >-
       The rule is misprinted: integration by parts is int u dv = uv - int v du (the text has v du on both sides,
       which would make int v du = uv/2). The two integrations by parts are done with the right rule.
@@ -85,6 +86,7 @@ claims:
     lhs: "-Dt(eta)*Dt(diff(L, q_ddot))"
     rhs: "Dt(Dt(diff(L, q_ddot))*eta) - (-eta*Dt(Dt(diff(L, q_ddot))))"
     expect: false
+    consequence: step
     erratum: >-
       Sign of the boundary term: -int d2q/(dt dalpha) d/dt(dL/dq'') dt = -(d/dt dL/dq'') dq/dalpha |_1^2
       - int -dq/dalpha d2/dt2 dL/dq'' dt. Harmless, since the term vanishes at the end points (as the text says next),

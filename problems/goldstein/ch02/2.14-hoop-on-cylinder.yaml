@@ -79,6 +79,7 @@ claims:
       - "m*rho**2*theta_ddot + theta_dot*2*m*rho*rho_dot + m*g*rho*sin(theta)"
       - "m*rho**2*theta_ddot + 2*m*rho*rho_dot*theta_dot + m*g*rho*sin(theta)"
     expect: false
+    consequence: step
     erratum: >-
       Sign slip in dL/dtheta: L contains -m g rho cos theta, so dL/dtheta = +m g rho sin theta and
       d/dt dL/dtheta' - dL/dtheta = m rho^2 theta'' + 2 m rho rho' theta' - m g rho sin theta; the text subtracts
@@ -117,6 +118,7 @@ claims:
       - "m*rho**2*theta_ddot + 2*m*rho*rho_dot*theta_dot + m*g*rho*sin(theta) = mu2*(R + r)"
       - "m*r**2*phi_ddot = -mu2*r"
     expect: false
+    consequence: step
     erratum: >-
       Equation (2) has the wrong sign of the gravity term (see theta-equation): it is
       m rho^2 theta'' + 2 m rho rho' theta' - m g rho sin theta = lambda2 (R + r). Equations (1) and (3) are right.
@@ -159,6 +161,7 @@ claims:
     lhs: "m*(R + r)*theta_ddot + m*g*sin(theta) - lam2"
     rhs: "subs(subs(subs(EL(L, theta) - lam2*(R + r), rho_ddot, 0), rho_dot, 0), rho, R + r)/(R + r)"
     expect: false
+    consequence: step
     erratum: >-
       Carries the sign slip of (2): with rho = R + r the theta equation is m(R + r) theta'' - m g sin theta = lambda2.
       (The reduction of the printed (2) is right.)
@@ -179,6 +182,7 @@ claims:
     lhs: "subs(subs(subs(subs(EL(L, theta) - lam2*(R + r), rho_ddot, 0), rho_dot, 0), rho, R + r), theta_ddot, thdd)"
     rhs: "0"
     expect: false
+    consequence: step
     erratum: >-
       Carries the sign slip of (2): theta'' = (lambda2 + m g sin theta)/(m(R + r)). (The printed (5) solves the
       printed reduced (2) correctly.)
@@ -204,6 +208,7 @@ claims:
     lhs: "subs(subs(subs(subs(EL(L, theta) - lam2*(R + r), rho_ddot, 0), rho_dot, 0), rho, R + r), theta_ddot, thdd)"
     rhs: "0"
     expect: false
+    consequence: step
     erratum: >-
       Carries the sign slip of (2): (4) = (5) reads -lambda2 = lambda2 + m g sin theta, so lambda2 = -(m g/2) sin theta.
       (The algebra from the printed (4) and (5) is right.)
@@ -226,6 +231,7 @@ claims:
     lagrangian: "subs(subs(subs(m/2*(rho_dot**2 + rho**2*theta_dot**2 + r**2*phi_dot**2) - m*g*rho*cos(theta), rho_dot, 0), rho, R + r), phi_dot, (R + r)*theta_dot/r)"
     equations: {theta: "theta_ddot = -g/(2*(R + r))*sin(theta)"}
     expect: false
+    consequence: step
     erratum: >-
       Carries the sign slip of (2): the hoop accelerates away from the top, theta'' = +g sin theta/(2(R + r)).
       (It follows correctly from the printed (4) and (6).)
@@ -248,6 +254,7 @@ claims:
     lhs: "-B/2*sin(theta)"
     rhs: "-g/(2*(R + r))*sin(theta)"
     expect: false
+    consequence: step
     erratum: >-
       B does not follow from the printed theta'' = -g sin theta/(2(R + r)), which gives B = +g/(R + r). The printed
       B = -g/(R + r) is the right value for the correct theta'' = +g sin theta/(2(R + r)) (see theta-ddot), so this

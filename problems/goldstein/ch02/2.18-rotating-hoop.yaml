@@ -39,6 +39,7 @@ claims:
     lhs: "theta_dot*diff(L, theta_dot) - L"
     rhs: "theta_dot*m*a**2*theta_dot - m*a**2*(theta_dot**2 + omega**2*sin(theta)**2)/2 - m*g*a*cos(theta)"
     expect: false
+    consequence: step
     erratum: >-
       Missing brackets around L: -L = -(1/2) m a^2 (theta'^2 + omega^2 sin^2 theta) + m g a cos theta, so the last term is
       + m g a cos theta, not - m g a cos theta. The next line ("This simplifies to") has the right sign.
@@ -89,6 +90,7 @@ claims:
       - "m*g*a*sin(theta) + m*a**2*omega**2*sin(theta)*cos(theta)"
       - "m*a*sin(theta)*(g + a*omega**2*cos(theta))"
     expect: false
+    consequence: step
     erratum: >-
       Overall sign: dV_eff/dtheta = -m g a sin theta - m a^2 omega^2 sin theta cos theta = -m a sin theta (g + a omega^2 cos theta).
       Set equal to zero, the sign does not matter, so the stationary points that follow are right; the factorization

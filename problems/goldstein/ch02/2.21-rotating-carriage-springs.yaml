@@ -46,6 +46,7 @@ claims:
     lhs: "(x_dot**2 + y_dot**2)/2"
     rhs: "m*(Dt(x)**2 + Dt(y)**2)/2"
     expect: false
+    consequence: step
     erratum: "The mass is dropped: T(x, y) = (1/2) m (x'^2 + y'^2), as the text writes on page 70 and uses in T(r, l) below."
   - id: kinetic-lab-restated-corrected
     kind: identity
@@ -68,6 +69,7 @@ claims:
     lhs: "Dt(Y)"
     rhs: "omega*(r0 + r)*cos(omega*t) + r_dot*sin(omega*t) - l*omega*sin(omega*t) - l_dot*cos(omega*t)"
     expect: false
+    consequence: step
     erratum: >-
       Sign of the last term: d/dt [l cos(omega t)] = l' cos(omega t) - l omega sin(omega t), so y' ends with + l' cos(omega t).
       The squares and cross terms that follow (x'^2 + y'^2, C.T.) are those of the right y'.
@@ -136,6 +138,7 @@ claims:
     lhs: "Dt(En)"
     rhs: "diff(En, r_dot)/m*EL(L, r) + diff(En, l_dot)/m*EL(L, l)"
     expect: false
+    consequence: result
     erratum: >-
       E(r, l) is not conserved: it is the same function as E(x, y) (see energies-agree), which the text rightly finds not
       conserved; no explicit t in one set of coordinates does not make it a constant. On the motion

@@ -152,6 +152,7 @@ claims:
       - "-4*R*cos(theta)*sin(theta)"
       - "-2*R*theta_dot*sin(2*theta)"
     expect: false
+    consequence: step
     erratum: >-
       The middle expression lacks the factor theta': x' = d/dt(2R cos^2(theta)) = -4R cos(theta) sin(theta) theta'
       = -2R theta' sin 2theta. The end of the chain is right, and page 77 uses -4R cos(theta) sin(theta) theta'.

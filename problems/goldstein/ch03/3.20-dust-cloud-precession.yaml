@@ -68,6 +68,7 @@ claims:
     lhs: ["2*pi/sqrt(k/(m*r0**3) + 0)", "sqrt(k/(m*r0**3) + 0)", "sqrt(m*r0*k + m**2*0*r0**4)"]
     rhs: ["2*pi/sqrt(k/(m*r0**2))", "sqrt(k/(m*r0**2))", "m*r0**2*sqrt(k/(m*r0**2))"]
     expect: false
+    consequence: step
     erratum: >-
       The power of r0 is 3, not 2: with C = 0, T0 = 2 pi/sqrt(k/(m r0^3)) and omega0 = sqrt(k/(m r0^3)) (the text itself
       ends with omega0 = sqrt(k/(m r^3))). With the printed omega0, m r0^2 omega0 = r0 sqrt(mk), which does not agree
@@ -170,6 +171,7 @@ claims:
     lhs: "2*pi/(2*pi - 2*pi/beta)*Tosc"
     rhs: "4*pi/(1 - (k/(m*r**3) + C)/(k/(m*r**3) + 4*C))*1/sqrt(k/(m*r**3) + 4*C)"
     expect: false
+    consequence: step
     erratum: >-
       Not an equality: (2 pi/Delta theta) T_osc = 2 pi/((1 - 1/beta) omega_r) exactly, while the printed
       4 pi/((1 - 1/beta^2) omega_r) replaces 1 - 1/beta by (1 - 1/beta^2)/2, which holds only as beta -> 1 (C -> 0); the

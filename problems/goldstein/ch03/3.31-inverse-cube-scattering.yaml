@@ -73,6 +73,7 @@ claims:
       dTheta/ds = pi s (-(1/2)(s^2 + k/2E)^(-3/2)) 2s + pi/sqrt(s^2 + k/2E) = (-pi s^2 + pi (s^2 + k/2E))/(s^2 + k/2E)^(3/2)
       = pi (k/2E)/(s^2 + k/2E)^(3/2)
     expect: false
+    consequence: step
     erratum: >-
       Sign: from Theta = pi (1 - s/sqrt(s^2 + k/2E)), dTheta/ds = -pi (k/2E)/(s^2 + k/2E)^(3/2) (Theta decreases as s
       grows); the printed chain is -dTheta/ds = |dTheta/ds|. Harmless, since sigma takes |ds/dTheta|.
@@ -117,6 +118,7 @@ claims:
       And this most beautiful expression becomes.. sigma(Theta) = (1/sin pi x)(k/2E)^(1/2)(2E/k)(k/2E)^(3/2)
       (1 - x)/sqrt(x(2 - x)) 1/(x(2 - x))^(3/2)
     expect: false
+    consequence: step
     erratum: >-
       The factor 1/pi of |ds/dTheta| = 2E (s^2 + k/2E)^(3/2)/(pi k), present in the line before, is lost here and in
       the next line sigma = (k/2E)(1 - x)/(sin pi x (x(2 - x))^2). The correct sigma(Theta) carries 1/pi; with it,

@@ -160,6 +160,7 @@ claims:
     value: 3.035
     abs_tolerance: 0.0005
     expect: false
+    consequence: rounding
     erratum: >-
       Rounding of the last digit: with the printed inputs the expression is 3.03580 (s), which rounds to 3.036, not
       3.035 (it is truncated). Harmless: the rounded answer 3.04 s is right for these inputs.
@@ -187,6 +188,7 @@ claims:
     value: 3.04
     abs_tolerance: 0.005
     expect: false
+    consequence: rounding
     erratum: >-
       With the exact Gamma(1/4) = 3.6256 (and pi), the text's own formula gives T = 3.0277 s, i.e. about 3.03 s, not
       3.04 s; the 3.04 comes from rounding Gamma(1/4) up to 3.63, which its square turns into a 0.27% excess

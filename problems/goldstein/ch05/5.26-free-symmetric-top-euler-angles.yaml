@@ -74,6 +74,7 @@ claims:
     lhs: ["I1*diff(W1, t)", "I1*diff(W2, t)"]
     rhs: ["(I1 - I3)*W2*w3", "(I3 - I1)*W1*w3"]
     expect: false
+    consequence: step
     erratum: >-
       (1) and (2) are not a form of the solution omega1 = A cos Omega t, omega2 = A sin Omega t: they give
       omega1' = +Omega omega2 and omega2' = -Omega omega1, the equations with Omega -> -Omega. A phase of the solution
@@ -114,6 +115,7 @@ claims:
       - "A*sin(Omega*t + delta)*cos(psi) + A*cos(Omega*t + delta)*sin(psi)"
       - "A*sin(Omega*t + delta + psi)"
     expect: false
+    consequence: step
     erratum: >-
       Subtracting (2) sin psi from (1) cos psi gives A sin(Omega t + delta) cos psi - A cos(Omega t + delta) sin psi =
       A sin(Omega t + delta - psi), not the printed sum. With the correct solution omega1 = -A sin(Omega t + delta)
@@ -162,6 +164,7 @@ claims:
       - "A*sin(Omega*t + delta)*sin(psi) + A*cos(Omega*t + delta)*cos(psi)"
       - "A*cos(Omega*t + delta + psi)"
     expect: false
+    consequence: step
     erratum: >-
       Trigonometry: A sin(Omega t + delta) sin psi + A cos(Omega t + delta) cos psi = A cos(Omega t + delta - psi), not
       A cos(Omega t + delta + psi). With the correct solution omega1 = -A sin(Omega t + delta) (phase-form-corrected) the sum is

@@ -58,6 +58,7 @@ claims:
       I1*w1*diff(w1, psi) + I2*w2*diff(w2, psi) + I3*w3*diff(w3, psi)
       - Dt(I1*w1*diff(w1, psi_dot) + I2*w2*diff(w2, psi_dot) + I3*w3*diff(w3, psi_dot))
     expect: false
+    consequence: step
     erratum: >-
       Sign: d/dt(dT/dpsi') - dT/dpsi = d/dt sum_i I_i omega_i d omega_i/dpsi' - sum_i I_i omega_i d omega_i/dpsi; the
       printed second line is its negative, so it equals -N_psi, not N_psi. The slip is carried through the next two
@@ -98,6 +99,7 @@ claims:
       - "I1*w1*w2 - I2*w2*w1 - I3*Dt(w3)"
       - "I3*Dt(w3) - w1*w2*(I1 - I2)"
     expect: false
+    consequence: step
     erratum: >-
       The last line changes the sign of the left side but keeps N_psi: I1 omega1 omega2 - I2 omega2 omega1 - I3 omega3' =
       -(I3 omega3' - omega1 omega2 (I1 - I2)). The first three lines are equal to each other (and to -N_psi, see

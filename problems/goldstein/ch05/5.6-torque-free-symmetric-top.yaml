@@ -40,6 +40,7 @@ claims:
     lhs: ["w2*w3*(I2 - I3)/I1", "w3*w1*(I3 - I1)/I2", "w1*w2*(I1 - I2)/I3"]
     rhs: ["-((I3 - I1)/I1*w3)*w2", "-((I3 - I1)/I1*w3)*w1", 0]
     expect: false
+    consequence: step
     erratum: >-
       Sign of the second equation: I omega2' = omega3 omega1 (I3 - I) gives omega2' = +((I3 - I)/I omega3) omega1. With the
       printed minus, (omega1' + i omega2') - i Omega (omega1 + i omega2) would be -2 i Omega omega1, not 0; the next line
@@ -179,6 +180,7 @@ claims:
     lhs: "L**2*transpose(vs)*vs"
     rhs: "Matrix([[(L*phi_dot*sin(theta))**2]])"
     expect: false
+    consequence: step
     erratum: >-
       phi' for psi': with theta' = 0 the space components are omega_x = psi' sin theta sin phi, omega_y = -psi' sin theta cos phi,
       so |omega x L| = L sqrt(omega_x^2 + omega_y^2) = L |psi'| sin theta, not L phi' sin theta (the body components give
@@ -221,6 +223,7 @@ claims:
     lhs: "L**2*transpose(vs)*vs"
     rhs: "(L*phi_dot*sin(theta)/(phi_dot*sin(theta)))**2*transpose(vb)*vb"
     expect: false
+    consequence: step
     erratum: >-
       Carries the slip of omega-cross-l-euler: the ratio is L |psi'| sin theta/(|phi'| sin theta) = L |psi'/phi'|, not
       L phi' sin theta/(phi' sin theta) = L. The printed conclusion sin theta'/sin theta'' = psi'/phi' on the next line
@@ -252,6 +255,7 @@ claims:
     lhs: "w3 - phid*cos(theta)"
     rhs: "Omega"
     expect: false
+    consequence: rounding
     erratum: >-
       Sign: psi' = omega3 - phi' cos theta = omega3 - I3 omega3/I1 = -(I3 - I1)/I1 omega3 = -Omega (5.26 of the same
       manual finds psi' = -Omega). Since the sines are nonnegative, the relation reads sin theta' = |Omega/phi'| sin theta'',

@@ -55,6 +55,7 @@ claims:
     lhs: "-2*cross(Om, V)"
     rhs: "[y_dot*w*sin(lam), -x_dot*w*sin(lam), x_dot*w*cos(lam)]"
     expect: false
+    consequence: step
     erratum: >-
       The factor 2 is missing: -2 omega x v_r = 2 y' omega sin lambda x^ - 2 x' omega sin lambda y^ + 2 x' omega cos lambda z^.
       The equations of motion that follow have the 2 (x'' = -(g/l) x + 2 y' omega sin lambda).

@@ -78,6 +78,7 @@ claims:
       - "1/(m**2*l**2*(sin(theta)**2 - 4*a*x*sin(theta)*cos(theta) + 4*a**2*x**2*cos(theta)**2))"
       - "1/(m**2*l**2*(sin(theta) - 2*a*x*cos(theta))**2)"
     expect: false
+    consequence: step
     erratum: >-
       In the first two lines 4ax^2 should be 4a^2x^2 (the (1,1) entry of T is m(1 + 4a^2x^2)): ad - bc =
       m^2 l^2 (1 + 4a^2x^2) - m^2 l^2 (cos(theta) + 2ax sin(theta))^2 = m^2 l^2 (sin^2(theta) + 4a^2x^2 - 4ax cos(theta) sin(theta)
@@ -117,6 +118,7 @@ claims:
     lhs: "inv(Tm)*Matrix([[p_x], [p_theta]])"
     rhs: "1/(m*Y)*Matrix([[p_x - (J/l)*p_theta], [(-J/l)*p_x + (1 + 4*a**2*x**2/l**2)*p_theta]])"
     expect: false
+    consequence: step
     erratum: >-
       Misplaced parenthesis: the second component is (-J/l) p_x + ((1 + 4a^2x^2)/l^2) p_theta, as in T^-1 just above and in
       p T^-1 p just below; 1 + 4a^2x^2/l^2 is not the (2,2) entry of m Y T^-1.
@@ -215,6 +217,7 @@ claims:
       1/(2*m*D**2)*(-4*a*sin(theta)/l*p_theta*p_x + 8*a**2*x/l**2*p_theta**2)
       - (-2*(-2*a*cos(theta)))/(2*m*D**3)*(p_x**2 - 2*J/l*p_theta*p_x + (1 + 4*a**2*x**2)/l**2*p_theta**2) + 2*m*g*a*x
     expect: false
+    consequence: step
     erratum: >-
       Sign slip: d/dx (sin(theta) - 2ax cos(theta))^-2 = -2(-2a cos(theta))(sin(theta) - 2ax cos(theta))^-3, so the second
       term enters with +(-2(-2a cos(theta)))/(2m(...)^3) = +4a cos(theta)/(2m(...)^3); the printed extra minus is dropped in
@@ -284,6 +287,7 @@ claims:
       -(cos(theta) + 2*a*x*sin(theta))/(m*D**3)*p_x**2 + (cos(theta) + 2*a*x*sin(theta))/(m*D**3)*(1 + 4*a**2*x**2)/l**2*p_theta**2
       + (D**2/(l*m*D**3) + 2*(cos(theta) + 2*a*x*sin(theta))**2/(l*m*D**3))*p_theta*p_x
     expect: false
+    consequence: step
     erratum: >-
       The p_theta^2 term has the wrong sign: the bracket's (1 + 4a^2x^2)/l^2 p_theta^2 is multiplied by
       -2(cos(theta) + 2ax sin(theta))/(2m[...]^3), so the term is -(cos(theta) + 2ax sin(theta))(1 + 4a^2x^2)/(m l^2 [...]^3) p_theta^2,
@@ -307,6 +311,7 @@ claims:
     lhs: "-diff(H, theta)"
     rhs: "1/(m*D**3)*(J*(p_x**2 + (1 + 4*a**2*x**2)/l**2*p_theta**2) - (D**2 + 2*J**2)/l*p_theta*p_x)"
     expect: false
+    consequence: result
     erratum: >-
       The gravity term is missing: H contains -mgl cos(theta), whose derivative gives dH/dtheta its term mgl sin(theta)
       (present in the line 'Taking the derivative'), so p_theta' = -dH/dtheta has an extra -mgl sin(theta).

@@ -35,6 +35,7 @@ claims:
     lhs: "c*(theta + 2*pi) - c*theta"
     rhs: c
     expect: false
+    consequence: step
     erratum: "With h = c theta the coils are 2 pi c apart (one turn is theta -> theta + 2 pi); c is the pitch divided by 2 pi, not the distance between the coils. The Lagrangian and the results use h = c theta and are not affected."
   - id: coil-spacing-corrected
     kind: identity

@@ -54,6 +54,7 @@ claims:
     lhs: L
     rhs: "psi_dot*(1/(m*(a**2 + c**2)))*psi_dot/2 + psi_dot*(-m*c**2*omega) + m*c**2*omega**2/2 + m*g*c*(psi - omega*t)"
     expect: false
+    consequence: step
     erratum: "The quadratic term of L is q~ T q/2, not q~ T^-1 q/2 (the text then reads T = m(a^2 + c^2) off it, and writes L = q~ T q/2 + q a + L0 for the rotating frame)."
   - id: lab-split-corrected
     kind: identity
@@ -69,6 +70,7 @@ claims:
     lagrangian: "m*(a**2*psi_dot**2 + c**2*(psi_dot - omega)**2)/2 + m*g*c*(psi - omega*t)"
     hamiltonian: "(p_psi - m*c**2*omega)**2/(2*m*(a**2 + c**2)) - m*c**2*omega**2/2 - m*g*c*(psi - omega*t)"
     expect: false
+    consequence: result
     erratum: >-
       Sign error: the term of L linear in psi' is -m c^2 omega psi', so a = -m c^2 omega and p - a = p + m c^2 omega
       (p = m(a^2 + c^2) psi' - m c^2 omega gives psi' = (p + m c^2 omega)/(m(a^2 + c^2))). H_lab = (p + m c^2 omega)^2/(2m(a^2 + c^2))
@@ -114,6 +116,7 @@ claims:
     lhs: L
     rhs: "theta_dot*(m*a**2 + m*c**2)*theta_dot/2 + theta_dot*(m*a**2*omega) + m*a**2*omega/2 + m*g*c*theta"
     expect: false
+    consequence: result
     erratum: "L0 = m a^2 omega^2/2 + m g c theta: the constant term of the spread-out L, two lines above, is m a^2 omega^2/2; the square on omega is missing."
   - id: rot-split-corrected
     kind: identity
@@ -134,6 +137,7 @@ claims:
     lagrangian: "m*a**2*(theta_dot + omega)**2/2 + m*c**2*theta_dot**2/2 + m*g*c*theta"
     hamiltonian: "(p_theta - m*a**2*omega)**2/(2*m*(a**2 + c**2)) - m*a**2*omega/2 - m*g*c*theta"
     expect: false
+    consequence: result
     erratum: "The constant term is -m a^2 omega^2/2 (from L0 = m a^2 omega^2/2 + m g c theta), not -m a^2 omega/2, which does not even have the dimension of an energy."
   - id: rot-hamiltonian-corrected
     kind: hamiltonian

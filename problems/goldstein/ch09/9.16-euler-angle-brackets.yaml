@@ -77,6 +77,7 @@ claims:
     g: {tex: 'f'}
     equals: {tex: '\frac{1}{I_1\sin^2\theta}\left(-\frac{\partial f}{\partial \psi} + \frac{\partial f}{\partial \psi}\cos\theta\right)'}
     expect: false
+    consequence: result
     erratum: "The first term is -df/dphi, not -df/dpsi, as the line before it has: [phi', f] = (-df/dphi + cos(theta) df/dpsi)/(I1 sin^2 theta)."
   - id: phi-dot-bracket-final-corrected
     kind: poisson-bracket
@@ -106,6 +107,7 @@ claims:
       - {tex: '-\left(\frac{I_1\sin^2\theta}{I_3 I_1\sin^2\theta} + \frac{I_3\cos^2\theta}{I_3 I_1\sin^2\theta}\right)\frac{\partial f}{\partial \psi} + \frac{I_3\cos\theta}{I_3 I_1\sin^2\theta}\frac{\partial f}{\partial \phi}'}
       - {tex: '\frac{1}{I_3 I_1\sin^2\theta}\left(I_3\cos(\theta)\frac{\partial f}{\partial \phi} - (I_3\cos^2\theta + I_1\sin^2\theta)\frac{\partial f}{\partial \psi}\right)'}
     expect: false
+    consequence: step
     erratum: "In the first line the second term has df/dpsi where df/dphi belongs: [psi', f] = -(1/I3 + cos^2/(I1 sin^2)) df/dpsi + cos/(I1 sin^2) df/dphi. The next lines are right."
   - id: psi-dot-corrected
     kind: derivation

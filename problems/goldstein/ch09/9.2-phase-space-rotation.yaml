@@ -168,6 +168,7 @@ claims:
     given: {alpha: 0}
     steps: [{tex: 'q\sin\alpha + p\cos\alpha'}, {tex: 'q\sin 0 - p\cos 0'}, {tex: 'p'}]
     expect: false
+    consequence: step
     erratum: "Sign slip in the middle: P = q sin(alpha) + p cos(alpha), so P = q sin 0 + p cos 0 = p; q sin 0 - p cos 0 is -p. The result P = p (the identity) is right."
   - id: alpha-zero-p-corrected
     kind: derivation

@@ -143,6 +143,7 @@ claims:
       - "-g/2*t**2 + v0*sin(th)*t - g/2*v0**2*sin(th)**2/g**2 + v0**2/g - v0**2*cos(th)**2/(2*g)"
       - "-g/2*t**2 + v0*sin(th)*t"
     expect: false
+    consequence: step
     erratum: >-
       With beta = -v0 sin(theta)/g and alpha/(m g) = v0^2/(2g), the first line should read
       y(t) = -(g/2)(t - v0 sin theta/g)^2 + v0^2/(2g) - v0^2 cos^2 theta/(2g): the printed '+' inside the square and the

@@ -152,6 +152,7 @@ claims:
       + (diff(Wv, v)**2/(2*m*a**2) + alpha_phi**2/(2*m*a**2*sinh(v)**2) - G*m*(M1 - M2)*cosh(v)/a - E*sinh(v)**2 + A)
     rhs: "1/(2*m*a**2)*(diff(Wu, u)**2 + diff(Wv, v)**2) + 1/(2*m*a**2)*(1/sinh(v)**2 + 1/sin(u)**2)*alpha_phi**2 + (sin(u)**2 + sinh(v)**2)*Vp - (sin(u)**2 + sinh(v)**2)*E"
     expect: false
+    consequence: result
     erratum: >-
       In the v equation the potential term must be -(1/a) G m (M1 + M2) cosh v, not (M1 - M2): (sin^2 u + sinh^2 v) V
       = -(G m/a)[(M1 + M2) cosh v + (M1 - M2) cos u]. Only the u equation carries M1 - M2.
