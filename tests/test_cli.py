@@ -18,7 +18,8 @@ def claimcheck(*args, cwd=ROOT, timeout=600):
 
 # A fixed sample of the library with a claim of every kind, and errata: the whole library is checked by
 # the CI's own step (.ci/run and the workflow), not a second time here.
-SAMPLE = ["ch01/1.11-rolling-disk.yaml", "ch01/1.12-escape-velocity.yaml", "ch01/1.17-beta-decay-recoil.yaml",
+SAMPLE = ["ch01/1.11-rolling-disk.yaml", "ch01/1.12-escape-velocity.yaml", "ch01/1.13-rocket.yaml",
+          "ch01/1.17-beta-decay-recoil.yaml",
           "ch01/1.6-velocity-towards-moving-point.yaml", "ch04/4.14-permutation-symbol.yaml",
           "ch09/9.31-oscillator-constant.yaml", "ch09/9.6-log-transformation.yaml", "ch09/hw10-jacobi-identity.yaml"]
 
@@ -42,8 +43,10 @@ def test_run_exits_0_on_a_sample_of_the_library_and_writes_reports(tmp_path):
     report = json.loads((tmp_path / "r.json").read_text())
     assert set(report) >= {"version", "claims", "summary"}
     summary = report["summary"]
-    assert summary["total"] == len(report["claims"]) == 50 and summary["mismatches"] == 0
-    assert summary["ok"] == summary["total"] and summary["errata_confirmed"] == 3
+    assert summary["total"] == len(report["claims"]) == 61 and summary["mismatches"] == 0
+    assert summary["ok"] == summary["total"] and summary["errata_confirmed"] == 4
+    assert summary["errata_by_consequence"] == {"result": 1, "step": 0, "rounding": 3}
+    assert "errata confirmed: 4 (1 wrong result, 0 wrong steps, 3 roundings)" in result.stdout
     for claim in report["claims"]:
         assert set(claim) >= {"id", "file", "kind", "expect", "verdict", "ok", "source", "text", "steps",
                               "counterexample", "detail", "seconds", "cached"}

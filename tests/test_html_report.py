@@ -73,7 +73,7 @@ claims:
     lagrangian: "m*x_dot**2/2 - k*x**2/2"
     equations: ["m*x_ddot + k*x = 1"]
     expect: false
-    consequence: step
+    consequence: result
     erratum: "the right-hand side is 0, not 1"
   - id: eom-corrected
     kind: equations-of-motion
@@ -158,7 +158,7 @@ def _record(problem, claim, path):
         "id": claim.global_id, "file": str(path), "kind": claim.kind, "expect": claim.expect,
         "verdict": verdict, "ok": is_ok(claim.expect, Verdict(verdict)), "source": problem.source,
         "title": problem.title, "text": claim.text, "note": claim.note, "erratum": claim.erratum,
-        "corrects": f"{problem.stem}/{claim.corrects}" if claim.corrects else None,
+        "consequence": claim.consequence, "corrects": f"{problem.stem}/{claim.corrects}" if claim.corrects else None,
         "steps": parts, "failing_step": failing, "counterexample": example,
         "detail": DETAILS.get(claim.id, f"{verdict} detail"), "seconds": 0.25, "math": claim_math(claim)}
     if claim.id in DIMENSIONS:
@@ -396,7 +396,20 @@ def test_index_chart_lists_and_problem_table(report):
     assert listed["mismatches"] == [card(c) for c in ("chain", "cas-conflict", "too-slow", "broken")]
     assert listed["errata"] == [card("eom-printed")]
     assert "the right-hand side is 0, not 1" in Page.text(page.ids["errata"])
+    assert "wrong result" in Page.text(page.ids["errata"])
+    assert Page.text(page.ids["tile-wrong-results"]) == "1 wrong results in the text"
     assert "<article" not in html and "<math" not in html, "the cards are on the problem pages"
+
+
+def test_errata_are_listed_by_consequence_the_wrong_results_first():
+    """Issue 13 item 5: the index lists the text's wrong results first, then wrong steps, then roundings."""
+    from harness.report.html import _lists
+    claims = [{"id": f"p/{name}", "expect": False, "ok": True, "verdict": "refuted", "erratum": name,
+               "consequence": name} for name in ("rounding", "step", "result")] + [
+              {"id": "p/old", "expect": False, "ok": True, "verdict": "refuted", "erratum": "declared none"}]
+    (errata,) = [entry for entry in _lists(claims, {"p": "problems/p.html"}) if entry["anchor"] == "errata"]
+    assert [row["id"] for row in errata["rows"]] == ["p/result", "p/step", "p/rounding", "p/old"]
+    assert [row["consequence"] for row in errata["rows"]] == ["wrong result", "wrong step", "rounding", None]
 
 
 def test_problem_pages_have_a_card_per_claim(report):
@@ -441,6 +454,7 @@ def test_card_details(report):
     assert cells == ["a", "0.5", "lhs", "0.5403023058681398", "rhs", "0.7701511529340699"]
     printed = Page.text(page.ids["3.7-every-verdict/eom-printed"])
     assert "Erratum. the right-hand side is 0, not 1" in printed and "erratum confirmed" in printed
+    assert "wrong result" in printed  # its consequence, declared in the spec
     assert "f(a) = 1 + a" in printed and "x_ddot" in printed
     link = [e for e in page.ids["3.7-every-verdict/eom-printed"]["inner"] if "corrected-by" in Page.classes(e)][0]
     assert link["attrs"]["href"] == "#3.7-every-verdict/eom-corrected"
@@ -476,11 +490,13 @@ def test_claims_index_lists_every_claim_with_its_page(report):
     by_id = {row[0]: row for row in index["claims"]}
     assert list(by_id) == [c["id"] for c in report["claims"]]
     for claim in report["claims"]:
-        claim_id, page, verdict, kind, flags, text, more = by_id[claim["id"]]
+        claim_id, page, verdict, kind, flags, text, more, consequence = by_id[claim["id"]]
         assert f'id="{claim_id}"' in files[index["pages"][page][0]], "the page named holds the card"
         assert index["verdicts"][verdict] == claim["verdict"] and index["kinds"][kind] == claim["kind"]
         assert flags & 1 == claim["ok"] and text == claim["text"]
         assert bool(flags & 2) == (not claim["expect"] or bool(claim["erratum"]))
+        expected = index["consequences"].index("wrong result") if claim.get("consequence") == "result" else -1
+        assert consequence == expected, claim["id"]
     assert "the right-hand side is 0, not 1" in by_id["3.7-every-verdict/eom-printed"][6]
 
 
@@ -693,6 +709,14 @@ def test_filters_act_on_the_whole_run(report, tmp_path):
         page.evaluate("document.getElementById('f-errata').click()")
         assert page.evaluate(VISIBLE) == ["3.7-every-verdict/eom-printed"]
         page.evaluate("document.getElementById('f-errata').click()")
+        choose(page, "f-consequence", "wrong result")
+        assert page.evaluate(VISIBLE) == ["3.7-every-verdict/eom-printed"]
+        choose(page, "f-consequence", "wrong step")
+        assert page.evaluate(VISIBLE) == []
+        choose(page, "f-consequence", "")
+        page.evaluate("document.getElementById('tile-wrong-results').click()")  # the headline: the text's wrong answers
+        assert page.evaluate(VISIBLE) == ["3.7-every-verdict/eom-printed"]
+        page.evaluate("document.querySelector('#totals .tile').click()")  # all claims: the filters reset
         for verdict in ("proved", "refuted", "conflict", "error"):
             choose(page, "f-verdict", verdict)
             assert page.evaluate(VISIBLE) == [c["id"] for c in claims if c["verdict"] == verdict]

@@ -54,6 +54,7 @@ class Claim:
     declarations: dict = field(default_factory=dict)  # how to sample those that are symbols
     note: str | None = None
     erratum: str | None = None
+    consequence: str | None = None  # of an erratum: result, step or rounding (verdicts.CONSEQUENCES)
     corrects: str | None = None
 
     @property
@@ -249,7 +250,7 @@ def _load_claim(problem, raw, index):
     claim = Claim(problem, raw["id"], raw["kind"], raw["text"], raw.get("expect", True),
                   _parse_conditions(raw, parser, where), _parse_fields(kind, raw, parser, where), raw,
                   names=local, declarations=declarations, note=raw.get("note"), erratum=raw.get("erratum"),
-                  corrects=raw.get("corrects"))
+                  consequence=raw.get("consequence"), corrects=raw.get("corrects"))
     if kind.validate:
         try:
             kind.validate(claim)

@@ -40,6 +40,15 @@ CONSEQUENCES = {
 }
 
 
+CONSEQUENCE_LABELS = {"result": "wrong result", "step": "wrong step", "rounding": "rounding"}
+
+
+def describe_consequences(counts: dict) -> str:
+    """'3 wrong results, 52 wrong steps, 7 roundings': errata by consequence, as every report words them."""
+    return ", ".join(f"{counts.get(name, 0)} {label}{'' if counts.get(name, 0) == 1 else 's'}"
+                     for name, label in CONSEQUENCE_LABELS.items())
+
+
 def is_ok(expect: bool, verdict: Verdict) -> bool:
     return verdict in HOLDS if expect else verdict == Verdict.REFUTED
 

@@ -21,8 +21,8 @@ from urllib.parse import quote
 import jinja2
 from markupsafe import Markup, escape
 
-from harness.language.verdicts import Verdict
-from harness.report.json_report import proof_rates, write_atomic
+from harness.language.verdicts import CONSEQUENCE_LABELS, Verdict, describe_consequences
+from harness.report.json_report import errata_by_consequence, proof_rates, write_atomic
 from harness.settings import backend_title as title
 
 VERDICTS = [str(v) for v in Verdict]
@@ -86,6 +86,7 @@ def _environment():
                              autoescape=jinja2.select_autoescape(["html", "j2"], default=True),
                              trim_blocks=True, lstrip_blocks=True, undefined=jinja2.StrictUndefined)
     env.filters["seconds"] = _seconds
+    env.filters["consequences"] = describe_consequences
     return env
 
 
@@ -208,6 +209,7 @@ def _card(claim, corrected_by, stem):
         "id": claim["id"], "kind": claim.get("kind", ""), "verdict": verdict,
         "ok": bool(claim.get("ok")), "expect": claim.get("expect", True), "text": claim.get("text", ""),
         "note": claim.get("note"), "erratum": claim.get("erratum"), "is_erratum": erratum,
+        "consequence": _consequence(claim),
         "erratum_confirmed": erratum and bool(claim.get("ok")),
         "corrects": _claim_link(claim["corrects"], stem) if claim.get("corrects") else None,
         "corrected_by": [_claim_link(other, stem) for other in corrected_by.get(claim["id"], [])],
@@ -220,6 +222,11 @@ def _card(claim, corrected_by, stem):
 
 def _is_erratum(claim):
     return bool(claim.get("erratum")) or not claim.get("expect", True)
+
+
+def _consequence(claim):
+    """The erratum's consequence as the reports word it ("wrong result"), or None (none declared)."""
+    return CONSEQUENCE_LABELS.get(claim.get("consequence")) if _is_erratum(claim) else None
 
 
 def _chart(chapters, width=720):
@@ -277,6 +284,7 @@ def _summary(report, claims):
     summary.setdefault("ok", sum(bool(c.get("ok")) for c in claims))
     summary.setdefault("mismatches", summary["total"] - summary["ok"])
     summary.setdefault("errata_confirmed", sum(1 for c in claims if not c.get("expect", True) and c.get("ok")))
+    summary.setdefault("errata_by_consequence", errata_by_consequence(claims))
     return summary
 
 
@@ -331,13 +339,20 @@ def _lists(claims, pages):
     for anchor, heading, selected, column, shown in (
             ("conflict-list", "Conflicts", [c for c in claims if c.get("verdict") == "conflict"], "statement", "text"),
             ("mismatches", "Mismatches", [c for c in claims if not c.get("ok")], "statement", "text"),
-            ("errata", "Errata", [c for c in claims if _is_erratum(c)], "erratum", "erratum")):
+            ("errata", "Errata, the wrong results of the text first",
+             sorted((c for c in claims if _is_erratum(c)), key=_consequence_rank), "erratum", "erratum")):
         rows = [{"id": c["id"], "href": _card_href(pages, c["id"]), "verdict": c.get("verdict", "error"),
-                 "ok": bool(c.get("ok")), "is_erratum": _is_erratum(c), "shown": c.get(shown) or c.get("text", "")}
+                 "ok": bool(c.get("ok")), "is_erratum": _is_erratum(c), "consequence": _consequence(c),
+                 "shown": c.get(shown) or c.get("text", "")}
                 for c in selected[:MAX_LISTED]]
         lists.append({"anchor": anchor, "title": heading, "column": column, "rows": rows, "total": len(selected),
                       "more": max(0, len(selected) - MAX_LISTED)})
     return lists
+
+
+def _consequence_rank(claim):
+    names = list(CONSEQUENCE_LABELS)
+    return names.index(claim["consequence"]) if claim.get("consequence") in names else len(names)
 
 
 def _card_href(pages, claim_id):
@@ -353,8 +368,10 @@ def claims_script(claims, problems) -> str:
     verdict_of, kind_of = {v: i for i, v in enumerate(VERDICTS)}, {k: i for i, k in enumerate(kinds)}
     rows = [[c["id"], page_of[c["id"].split("/", 1)[0]], verdict_of.get(c.get("verdict"), verdict_of["error"]),
              kind_of[c.get("kind", "")], bool(c.get("ok")) | _is_erratum(c) << 1, c.get("text") or "",
-             " ".join(filter(None, (c.get("note"), c.get("erratum"))))] for p in problems for c in p["claims"]]
-    index = {"verdicts": VERDICTS, "kinds": kinds, "pages": [[p["href"], f"{p['label']} {p['title']}"] for p in problems],
+             " ".join(filter(None, (c.get("note"), c.get("erratum")))),
+             list(CONSEQUENCE_LABELS).index(c["consequence"]) if c.get("consequence") in CONSEQUENCE_LABELS else -1]
+            for p in problems for c in p["claims"]]
+    index = {"verdicts": VERDICTS, "kinds": kinds, "consequences": list(CONSEQUENCE_LABELS.values()), "pages": [[p["href"], f"{p['label']} {p['title']}"] for p in problems],
              "claims": rows}
     # ensure_ascii: every character beyond ASCII (a lone surrogate, U+2028) is a JSON escape, valid JavaScript
     return "window.claimcheckClaims = " + json.dumps(index, ensure_ascii=True, separators=(",", ":")) + ";\n"
@@ -379,7 +396,7 @@ def context(report, claims=None, problems=None):
         + [(key, value) for key, value in versions.items() if key not in dict(VERSION_KEYS)],
         "problems": problems, "chart": _chart(_chapters(problems)), "rates": _rates(claims, summary),
         "lists": _lists(claims, {p["stem"]: p["href"] for p in problems}),
-        "kinds": sorted({c.get("kind", "") for c in claims}),
+        "kinds": sorted({c.get("kind", "") for c in claims}), "consequences": list(CONSEQUENCE_LABELS.values()),
     }
 
 

@@ -13,7 +13,7 @@ import jsonschema
 
 from harness import __version__, backends
 from harness.language.errors import printable
-from harness.language.verdicts import Verdict, describe_counterexample, expectation
+from harness.language.verdicts import CONSEQUENCES, Verdict, describe_counterexample, expectation
 
 
 def summary(results):
@@ -22,7 +22,14 @@ def summary(results):
     return {"total": len(results), "ok": ok, "mismatches": len(results) - ok,
             **{str(v): counts.get(str(v), 0) for v in Verdict},
             "errata_confirmed": sum(1 for r in results if not r["expect"] and r["ok"]),
+            "errata_by_consequence": errata_by_consequence(results),
             "proof_rates": proof_rates(results)}
+
+
+def errata_by_consequence(results):
+    """Of the confirmed errata: how many are a wrong result of the text, a wrong step, a rounding."""
+    confirmed = Counter(r.get("consequence") for r in results if not r["expect"] and r["ok"])
+    return {name: confirmed.get(name, 0) for name in CONSEQUENCES}
 
 
 def proof_rates(results):
@@ -143,7 +150,7 @@ _CLAIM = {"type": "object", "required": ["id", "file", "kind", "expect", "verdic
               "proved_alone": {"type": ["object", "null"], "additionalProperties": {"type": "boolean"}},
               "counterexample": _EXAMPLE, "detail": _TEXT, "seconds": _SECONDS,
               "math": {"type": ["array", "null"], "items": _MATH}, "cached": {"type": "boolean"},
-              "dimensions": _DIMENSIONS}}
+              "dimensions": _DIMENSIONS, "consequence": {"enum": [*CONSEQUENCES, None]}}}
 _RUN = {"type": "object", "required": ["seed", "samples", "timeout", "seconds"], "properties": {
     "seed": _SCALAR, "samples": _SCALAR, "timeout": _SCALAR, "seconds": _SECONDS, "notice": _OPTIONAL_TEXT,
     "backends": {"type": "array", "items": _TEXT}, "unchecked_statements": _SCALAR,
@@ -151,6 +158,7 @@ _RUN = {"type": "object", "required": ["seed", "samples", "timeout", "seconds"],
 _TOTALS = ["total", "ok", "mismatches", *(str(v) for v in Verdict), "errata_confirmed"]
 _SUMMARY = {"type": "object", "required": _TOTALS, "properties": {
     **{key: _COUNT for key in _TOTALS},
+    "errata_by_consequence": {"type": "object", "additionalProperties": _COUNT},
     "proof_rates": {"type": ["object", "null"], "required": ["claims", "alone", "together"], "properties": {
         "claims": _COUNT, "alone": {"type": "object", "additionalProperties": _COUNT}, "together": _COUNT}}}}
 REPORT_SCHEMA = {"$schema": "https://json-schema.org/draft/2020-12/schema", "type": "object",
