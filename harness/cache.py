@@ -110,6 +110,13 @@ class ResultCache:
         row = self.connection.execute("SELECT record FROM results WHERE key = ?", (key,)).fetchone()
         return json.loads(row[0]) if row else None
 
+    def __contains__(self, key: str) -> bool:
+        return self.connection.execute("SELECT 1 FROM results WHERE key = ?", (key,)).fetchone() is not None
+
+    def holds_every_claim(self, outline, context: dict) -> bool:
+        """Whether every claim of a problem file (an Outline, unparsed) has its result here (context: run_context)."""
+        return all(claim_key(claim, context) in self for claim in outline.claims)
+
     def put(self, key: str, record: dict) -> None:
         with self.connection:  # one transaction: a run stopped half-way keeps what it finished
             self.connection.execute("INSERT OR REPLACE INTO results (key, record) VALUES (?, ?)",

@@ -192,7 +192,8 @@ def run_claims(claims: list[Claim], settings: Settings, jobs: int = 1, on_done: 
     """
     settings = resolve(settings)
     results = _Results(claims, settings, cache, on_done)
-    to_check = [(i, c) for i, c in enumerate(claims) if results.items[i] is None]
+    # A claim the cache was thought to hold (an outline of its file) and no longer does is parsed now.
+    to_check = [(i, c.parse()) for i, c in enumerate(claims) if results.items[i] is None]
     if to_check:
         (executor or LocalExecutor(slots)).check(to_check, settings, max(1, jobs), results.add)
     done = [r for r in results.items if r is not None]

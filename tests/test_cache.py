@@ -236,3 +236,44 @@ def test_a_cache_folder_that_cannot_be_used_is_a_usage_error(tmp_path):
                              "--cache-dir", str(blocker / "cache")], capture_output=True, text=True, cwd=ROOT,
                             timeout=600)
     assert result.returncode == 2 and "cannot use the cache" in result.stderr
+
+
+def test_a_warm_rerun_parses_only_the_files_with_a_claim_the_cache_lacks(tmp_path, monkeypatch):
+    """Issue 11: a file whose every claim is cached is read as its YAML only (a Claim's key is what it
+    says as written); a file with one uncached claim is parsed, and its claim checked."""
+    import yaml
+    from click.testing import CliRunner
+
+    from harness.cli import main
+    from harness.language import spec
+    library = tmp_path / "library"
+    library.mkdir()
+    (library / "one.yaml").write_text(yaml.safe_dump(DOCUMENT))
+    (library / "two.yaml").write_text(yaml.safe_dump(_changed(lambda d: d.update(title="two"))))
+    args = ["run", str(library), "--backend", "sympy", "--samples", "8", "--cache-dir", str(tmp_path / "cache")]
+    assert CliRunner().invoke(main, [*args, "--json", str(tmp_path / "cold.json")]).exit_code == 0
+    parsed = []
+    build = spec.build_problem
+    monkeypatch.setattr(spec, "build_problem", lambda document, path: parsed.append(Path(path).name) or build(document, path))
+    warm = CliRunner().invoke(main, [*args, "--json", str(tmp_path / "warm.json")])
+    assert warm.exit_code == 0 and parsed == [], "a warm rerun parses nothing"
+    reports = [json.loads((tmp_path / name).read_text()) for name in ("cold.json", "warm.json")]
+    assert _without_timing(reports[1]) == _without_timing(reports[0])
+    (library / "two.yaml").write_text(yaml.safe_dump(_changed(lambda d: d["claims"][0].update(rhs="(a + x)**2"))))
+    touched = CliRunner().invoke(main, [*args, "--json", str(tmp_path / "touched.json")])
+    assert touched.exit_code == 0 and parsed == ["two.yaml"]
+    records = json.loads((tmp_path / "touched.json").read_text())["claims"]
+    assert {c["id"]: c["cached"] for c in records} == {
+        "one/square": True, "one/square-wrong": True, "two/square": False, "two/square-wrong": True}
+
+
+def test_a_claim_the_cache_lost_after_the_load_is_parsed_and_checked(tmp_path):
+    """An outline's claim handed to the runner (another run cleared the cache meanwhile) is parsed, not lost."""
+    import yaml
+
+    from harness.language.spec import read_outline
+    path = tmp_path / "one.yaml"
+    path.write_text(yaml.safe_dump(DOCUMENT))
+    outline = read_outline(path)
+    results = run_claims(outline.claims, SETTINGS, cache=ResultCache(tmp_path / "empty-cache"))
+    assert [r["verdict"] for r in results] == ["proved", "refuted"] and not any(r["cached"] for r in results)

@@ -47,10 +47,10 @@ err = Console(stderr=True, highlight=False)
 out = Console(highlight=False)
 
 
-def _load(paths):
-    """Load the library, or print every spec error and exit 2."""
+def _load(paths, unparsed=None):
+    """Load the library, or print every spec error and exit 2. unparsed(outline): a file to keep unparsed."""
     try:
-        problems, errors = load_library(paths or ["problems"])
+        problems, errors = load_library(paths or ["problems"], unparsed)
     except SpecError as exc:
         errors, problems = [exc], []
     for e in errors:
@@ -212,15 +212,15 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
         err.print(Text(f"error: {exc}", style="red"), soft_wrap=True)
         sys.exit(SPEC_ERROR)
     notice = backends.notice(chosen) if backend == "both" else None  # said once, with the summary
-    problems = _load(paths)
-    claims = _select(problems, patterns, kind)
-    if not claims:
-        _nothing_selected(problems, patterns, kind)
     settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=chosen)
-    start = time.perf_counter()
-    with _opened_cache(cache_dir, no_cache) as cache, _hypothesis_home(cache), \
-            _executor(executor, scheduler) as chosen_executor, _progress(len(claims)) as done:
-        results = run_claims(claims, settings, jobs, cache=cache, on_done=done, executor=chosen_executor)
+    with _opened_cache(cache_dir, no_cache) as cache:
+        problems = _load(paths, _cached_files(cache, settings))
+        claims = _select(problems, patterns, kind)
+        if not claims:
+            _nothing_selected(problems, patterns, kind)
+        start = time.perf_counter()
+        with _hypothesis_home(cache), _executor(executor, scheduler) as chosen_executor, _progress(len(claims)) as done:
+            results = run_claims(claims, settings, jobs, cache=cache, on_done=done, executor=chosen_executor)
     seconds = time.perf_counter() - start
     unchecked = sum(len(p.unchecked) for p in problems)
     report = reports.json_report(results, settings=settings, seconds=seconds, unchecked=unchecked, notice=notice)
@@ -246,6 +246,16 @@ def _executor(name, scheduler):
         return DaskExecutor(scheduler)
     except ImportError as exc:
         raise click.UsageError(f"--executor dask needs distributed (pip install 'claimcheck[dask]'): {exc}") from None
+
+
+def _cached_files(cache, settings):
+    """None, or which files the run needs not parse: those whose every claim the verdict cache holds (a warm
+    rerun then reads their YAML only; a file with a spec error has no claim there)."""
+    if cache is None:
+        return None
+    from harness.cache import run_context
+    context = run_context(settings)
+    return lambda outline: cache.holds_every_claim(outline, context)
 
 
 @contextlib.contextmanager

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -65,6 +66,65 @@ class Claim:
     def file(self):
         return str(self.problem.path)
 
+    def parse(self) -> "Claim":
+        return self  # parsed already (an outline's claim is parsed by its own parse())
+
+
+@dataclass
+class Outline:
+    """A problem file read and validated at its top level, its claims not parsed: all that a run needs of a
+    file whose every claim the verdict cache holds, since a claim's key is what it says as written."""
+
+    path: Path
+    document: dict
+
+    @property
+    def stem(self):
+        return self.path.stem
+
+    @property
+    def source(self):
+        return self.document["source"]
+
+    @property
+    def title(self):
+        return self.document.get("title", "")
+
+    @property
+    def unchecked(self):
+        return self.document.get("unchecked", [])
+
+    @property
+    def declared(self):
+        return {k: v for k, v in self.document.items() if k not in NOT_DECLARATIONS}
+
+    @functools.cached_property
+    def claims(self):
+        return [ClaimOutline(self, raw) for raw in self.document["claims"]]
+
+    @functools.cached_property
+    def problem(self) -> Problem:
+        return build_problem(self.document, self.path)
+
+
+@dataclass
+class ClaimOutline:
+    """A claim as written, for the verdict cache's key and a cached record: what Claim has but its parse."""
+
+    problem: Outline
+    raw: dict
+
+    id = property(lambda self: self.raw["id"])
+    kind = property(lambda self: self.raw["kind"])
+    expect = property(lambda self: self.raw.get("expect", True))
+    corrects = property(lambda self: self.raw.get("corrects"))
+    global_id = Claim.global_id
+    file = Claim.file
+
+    def parse(self) -> Claim:
+        """The claim, parsed (its whole file is, once)."""
+        return next(c for c in self.problem.problem.claims if c.id == self.id)
+
 
 def find_files(paths):
     """Every problem file under the given files and folders, in a stable order."""
@@ -79,25 +139,42 @@ def find_files(paths):
     return found
 
 
-def load_library(paths):
-    """Load every problem; collect the spec errors of all files instead of stopping at the first."""
-    problems, errors, stems = [], [], {}
-    for path in find_files(paths):
+def load_library(paths, unparsed=None):
+    """Load every problem; collect the spec errors of all files instead of stopping at the first.
+    unparsed(outline): true for a file to keep as its Outline, unparsed (the verdict cache has its claims)."""
+    outlines, errors = read_library(paths)
+    problems = []
+    for outline in outlines:
         try:
-            problem = load_problem(path)
+            problems.append(outline if unparsed is not None and unparsed(outline) else outline.problem)
         except SpecError as exc:
             errors.append(exc)
-            continue
-        if problem.stem in stems:
-            errors.append(SpecError(f"file stem {problem.stem!r} is also used by {stems[problem.stem]}",
-                                    file=path, hint="claim ids are <file stem>/<id>: rename one file"))
-            continue
-        stems[problem.stem] = path
-        problems.append(problem)
     return problems, errors
 
 
+def read_library(paths):
+    """The Outline of every problem file, and the spec errors of those that cannot be read."""
+    outlines, errors, stems = [], [], {}
+    for path in find_files(paths):
+        try:
+            outline = read_outline(path)
+        except SpecError as exc:
+            errors.append(exc)
+            continue
+        if outline.stem in stems:
+            errors.append(SpecError(f"file stem {outline.stem!r} is also used by {stems[outline.stem]}",
+                                    file=path, hint="claim ids are <file stem>/<id>: rename one file"))
+            continue
+        stems[outline.stem] = path
+        outlines.append(outline)
+    return outlines, errors
+
+
 def load_problem(path):
+    return read_outline(path).problem
+
+
+def read_outline(path):
     path = Path(path)
     try:
         if path.stat().st_size > MAX_SPEC_BYTES:
@@ -106,7 +183,9 @@ def load_problem(path):
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise SpecError(f"cannot read the file: {exc}", file=path) from None
-    return build_problem(read_yaml(text, path), path)
+    document = read_yaml(text, path)
+    validate_problem(document, path)
+    return Outline(path, document)
 
 
 class _Bounded:
