@@ -114,8 +114,9 @@ class ResultCache:
         return self.connection.execute("SELECT 1 FROM results WHERE key = ?", (key,)).fetchone() is not None
 
     def holds_every_claim(self, outline, context: dict) -> bool:
-        """Whether every claim of a problem file (an Outline, unparsed) has its result here (context: run_context)."""
-        return all(claim_key(claim, context) in self for claim in outline.claims)
+        """Whether every claim of a problem file (an Outline, unparsed) has its result here (context: run_context).
+        A file of no claim has none here, and is parsed: its declarations are checked all the same."""
+        return bool(outline.claims) and all(claim_key(claim, context) in self for claim in outline.claims)
 
     def put(self, key: str, record: dict) -> None:
         with self.connection:  # one transaction: a run stopped half-way keeps what it finished
