@@ -58,7 +58,9 @@ def edit_one_file(library):
     """Declare an unused symbol in the library's first file (in order); its path."""
     path = sorted(library.rglob("*.yaml"))[0]
     document = yaml.safe_load(path.read_text(encoding="utf-8"))
-    document.setdefault("symbols", {})["zz_bench_unused"] = "real"
+    # In a file that declares dimensions, every name declares one.
+    unused = {"real": True, "dimension": 1} if document.get("dimensions") else "real"
+    document.setdefault("symbols", {})["zz_bench_unused"] = unused
     path.write_text(yaml.safe_dump(document, sort_keys=False, allow_unicode=True), encoding="utf-8")
     return path
 
