@@ -253,8 +253,8 @@ def test_a_warm_rerun_parses_only_the_files_with_a_claim_the_cache_lacks(tmp_pat
     args = ["run", str(library), "--backend", "sympy", "--samples", "8", "--cache-dir", str(tmp_path / "cache")]
     assert CliRunner().invoke(main, [*args, "--json", str(tmp_path / "cold.json")]).exit_code == 0
     parsed = []
-    build = spec.build_problem
-    monkeypatch.setattr(spec, "build_problem", lambda document, path: parsed.append(Path(path).name) or build(document, path))
+    build = spec._built  # what parses a file's claims, after its top level is read
+    monkeypatch.setattr(spec, "_built", lambda document, path: parsed.append(Path(path).name) or build(document, path))
     warm = CliRunner().invoke(main, [*args, "--json", str(tmp_path / "warm.json")])
     assert warm.exit_code == 0 and parsed == [], "a warm rerun parses nothing"
     reports = [json.loads((tmp_path / name).read_text()) for name in ("cold.json", "warm.json")]

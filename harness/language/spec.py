@@ -104,7 +104,7 @@ class Outline:
 
     @functools.cached_property
     def problem(self) -> Problem:
-        return build_problem(self.document, self.path)
+        return _built(self.document, self.path)  # read_outline validated its top level
 
 
 @dataclass
@@ -253,8 +253,13 @@ def read_yaml(text, path):
 
 def build_problem(document, path):
     """A Problem from an already-read YAML document."""
-    path = Path(path)
     validate_problem(document, path)
+    return _built(document, path)
+
+
+def _built(document, path):
+    """A Problem from a document whose top level is validated (an Outline's)."""
+    path = Path(path)
     table = SymbolTable.build(document.get("symbols"), document.get("coordinates"), file=path)
     problem = Problem(path, document["source"], document.get("title", ""), table,
                       _canonical(document, "canonical", table, path), _canonical(document, "new_canonical", table, path),
