@@ -14,7 +14,6 @@ from pathlib import Path
 
 import click
 from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from rich.table import Table
 from rich.text import Text
 
@@ -298,6 +297,7 @@ def _progress(total):
     """on_done for the runner: a bar with an ETA on a terminal, else plain lines (about every 5% or 30 s, and
     one line per mismatch as it happens). Nothing here runs a thread: the runner forks its workers."""
     if err.is_terminal:
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
         with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                       TimeRemainingColumn(), TextColumn("{task.fields[last]}", markup=False), console=err,
                       transient=True, auto_refresh=False) as progress:
@@ -435,4 +435,4 @@ def _read_report(path):
     return data
 
 
-from harness.cli import authoring, specs  # noqa: E402,F401  (they register new, explain; lint, kinds, schema)
+from harness.cli import authoring, coverage, mutate, specs  # noqa: E402,F401  (new, explain; coverage; mutate; lint, kinds, schema)

@@ -44,7 +44,7 @@ def lint(paths, strict):
 def _dimension_errors(problems):
     """Print each claim that fails the dimension check (a warning for a claim expected to be refuted);
     the number expected to hold."""
-    from harness.language import dimensions  # sympy.physics.units: loaded only where a file declares dimensions
+    from harness.language import dimensions
     errors = 0
     for claim in (c for p in problems if p.dimensions is not None for c in p.claims):
         result = dimensions.check_claim(claim)

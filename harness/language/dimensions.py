@@ -1,7 +1,9 @@
 """Dimensional analysis, the physicist's first check: every term of a sum, both sides of a claim and the
 argument of every sin, exp or log agree in dimension.
 
-The algebra is SymPy's (sympy.physics.units: Dimension and a DimensionSystem over M, L, T, Q, Theta).
+A dimension is a product of powers of the base dimensions M, L, T, Q, Theta: `Dimension`, its vector of
+rational exponents. (SymPy's sympy.physics.units has the same algebra, but importing it costs `lint`
+0.15 s, a third of what linting a file may take, and its operations are slower than this vector's.)
 This module says what each node of an expression does to dimensions: one `_of_<Node>` method per node
 type, as SymPy's printers have one `_print_<Node>`, and tables for the functions. Zero, and the
 infinities that bound an integral, have every dimension (`ANY`).
@@ -14,20 +16,48 @@ in its `dimensions` hook (harness/language/kinds.py), on top of the consistency 
 from __future__ import annotations
 
 import functools
+from dataclasses import dataclass
+from fractions import Fraction
 
 import sympy as sp
 from sympy.core.function import AppliedUndef
-from sympy.physics.units import charge, length, mass, temperature, time
-from sympy.physics.units.dimensions import Dimension, DimensionSystem
 
 from harness.language import vocabulary
 from harness.language.errors import SpecError
 
-BASE = {"M": mass, "L": length, "T": time, "Q": charge, "Theta": temperature}
-SYSTEM = DimensionSystem(list(BASE.values()))
-ONE = Dimension(1)
-TIME = time
-ENERGY = mass * length ** 2 / time ** 2
+BASE_NAMES = ("M", "L", "T", "Q", "Theta")
+
+
+@dataclass(frozen=True)
+class Dimension:
+    """M^a L^b T^c Q^d Theta^e: the exponents (a, b, c, d, e), rational numbers."""
+
+    powers: tuple[Fraction, ...] = (Fraction(0),) * len(BASE_NAMES)
+
+    @classmethod
+    def base(cls, name) -> Dimension:
+        return cls(tuple(Fraction(int(n == name)) for n in BASE_NAMES))
+
+    def __mul__(self, other: Dimension) -> Dimension:
+        return Dimension(tuple(a + b for a, b in zip(self.powers, other.powers)))
+
+    def __truediv__(self, other: Dimension) -> Dimension:
+        return self * other ** -1
+
+    def __rtruediv__(self, one: int) -> Dimension:  # 1/d
+        if one != 1:
+            return NotImplemented
+        return self ** -1
+
+    def __pow__(self, exponent) -> Dimension:
+        power = Fraction(int(exponent.p), int(exponent.q)) if isinstance(exponent, sp.Rational) else Fraction(exponent)
+        return Dimension(tuple(a * power for a in self.powers))
+
+
+BASE = {name: Dimension.base(name) for name in BASE_NAMES}
+ONE = Dimension()
+TIME = BASE["T"]
+ENERGY = BASE["M"] * BASE["L"] ** 2 / BASE["T"] ** 2
 ANY = None  # the dimension of 0: it agrees with every other
 HINT = f"a dimension is a product of powers of {', '.join(BASE)}, or 1: e.g. M*L**2/T**2"
 MAX_SHOWN = 80  # characters of a term quoted in a message
@@ -74,13 +104,10 @@ def show(dimension) -> str:
     """M L^2/T^2: the base dimensions and their powers, as a physicist writes them."""
     if dimension is ANY:
         return "any dimension (0)"
-    powers = SYSTEM.get_dimensional_dependencies(dimension)
-    symbols = {d: name for name, d in BASE.items()}
 
     def written(sign):
-        parts = [symbols[d] if abs(p) == 1 else f"{symbols[d]}^{abs(p)}" if abs(p).is_Integer else f"{symbols[d]}^({abs(p)})"
-                 for d, p in sorted(powers.items(), key=lambda item: list(BASE.values()).index(item[0])) if p * sign > 0]
-        return " ".join(parts)
+        return " ".join(name if abs(p) == 1 else f"{name}^{abs(p)}" if abs(p).denominator == 1 else f"{name}^({abs(p)})"
+                        for name, p in zip(BASE_NAMES, dimension.powers) if p * sign > 0)
 
     above, below = written(1) or "1", written(-1)
     if not below:
@@ -90,9 +117,7 @@ def show(dimension) -> str:
 
 def same(a, b) -> bool:
     """Whether two dimensions agree (ANY agrees with everything)."""
-    if a is ANY or b is ANY:
-        return True
-    return SYSTEM.get_dimensional_dependencies(a) == SYSTEM.get_dimensional_dependencies(b)
+    return a is ANY or b is ANY or a == b
 
 
 def dimensionless(d) -> bool:

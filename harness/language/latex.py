@@ -38,7 +38,9 @@ BINARY = {"add": ast.Add, "sub": ast.Sub, "mul": ast.Mult, "div": ast.Div}
 @functools.lru_cache(maxsize=1)
 def _grammar():
     text = Path(__file__).with_name("latex.lark").read_text(encoding="utf-8")
-    return lark.Lark(text, parser="lalr", propagate_positions=True, maybe_placeholders=False)
+    # cache=True: lark keeps the LALR tables in a temporary file keyed by the grammar and its options, so
+    # that only the first process builds them (a third of a second: lint of one file must stay quick).
+    return lark.Lark(text, parser="lalr", propagate_positions=True, maybe_placeholders=False, cache=True)
 
 
 def translate(text, is_declared, is_function):
@@ -48,16 +50,23 @@ def translate(text, is_declared, is_function):
     for a declared function (else a product), and e is Euler's number only when no e is declared."""
     if not isinstance(text, str) or not text.strip():
         raise SpecError(f"'tex' must be a non-empty string, got {text!r}", hint=HINT)
-    try:
-        tree = _grammar().parse(text)
-    except lark.exceptions.UnexpectedInput as exc:
-        ended = isinstance(exc, lark.exceptions.UnexpectedEOF) or getattr(getattr(exc, "token", None), "type", "") == "$END"
-        column = len(text) + 1 if ended else exc.column
-        raise SpecError(_located(text, column, _unexpected(text, exc, ended)), hint=HINT) from None
+    tree = _parsed(text)
     try:
         return [_Translator(text, is_declared, is_function).expr(side) for side in tree.children]
     except RecursionError:  # MAX_DEPTH counts groups; this catches any other nesting (\dot{\dot{...}})
         raise SpecError(_located(text, None, "nested too deeply"), hint=HINT) from None
+
+
+@functools.lru_cache(maxsize=4096)
+def _parsed(text):
+    """The parse tree of a formula, kept: the loader and the vacuity lint read each formula (the
+    translation does not change the tree)."""
+    try:
+        return _grammar().parse(text)
+    except lark.exceptions.UnexpectedInput as exc:
+        ended = isinstance(exc, lark.exceptions.UnexpectedEOF) or getattr(getattr(exc, "token", None), "type", "") == "$END"
+        column = len(text) + 1 if ended else exc.column
+        raise SpecError(_located(text, column, _unexpected(text, exc, ended)), hint=HINT) from None
 
 
 def _located(text, column, problem):

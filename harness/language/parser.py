@@ -13,7 +13,7 @@ import re
 
 import sympy as sp
 
-from harness.language import latex, vocabulary
+from harness.language import vocabulary
 from harness.language.errors import SpecError
 
 MAX_LENGTH = 20_000
@@ -141,6 +141,7 @@ class ExpressionParser:
             raise SpecError(f"expression longer than {MAX_LENGTH} characters")
         declared = lambda name: name in self.local or self.table.lookup(name) is not None
         function = lambda name: (name in self.table.functions or name in vocabulary.FUNCTIONS) and name not in self.local
+        from harness.language import latex  # lark, loaded for the files that write LaTeX
         trees = latex.translate(text, declared, function)
         if len(trees) > sides:
             raise SpecError(f"an '=' in the expression {text!r}", hint="an equation belongs in a list of equations")

@@ -291,7 +291,7 @@ def _dimensions(document, path):
                             field=f"symbols.{name}.dimension",
                             hint="add 'dimensions: true' at the top level; then every name declares its dimension")
         return None
-    from harness.language import dimensions  # sympy.physics.units, loaded for the files that need it
+    from harness.language import dimensions
     for name in [*(document.get("coordinates") or []), *symbols]:
         if name not in written:
             raise SpecError(f"{name} has no dimension, and the file declares dimensions", file=path,

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from itertools import permutations
 
-from harness.language import latex, vocabulary
+from harness.language import vocabulary
 from harness.language.errors import SpecError
 from harness.language.fields import written
 from harness.language.kinds import all_kinds
@@ -144,6 +144,7 @@ class _Written:
             declared = lambda name: name in self.local or self.table.lookup(name) is not None
             function = lambda name: ((name in self.table.functions or name in vocabulary.FUNCTIONS)
                                      and name not in self.local)
+            from harness.language import latex  # lark, loaded for the files that write LaTeX
             tree = latex.translate(written(text), declared, function)[0]
         elif isinstance(text, (int, float)) and not isinstance(text, bool):
             tree = ast.Constant(value=text)
