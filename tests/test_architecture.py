@@ -22,6 +22,7 @@ LAYERS = [
     ("harness.report",),
     ("harness.runner",),
     ("harness.dask_executor",),  # beside the runner, on top of it: it checks each claim with runner.LocalExecutor
+    ("harness.audit",),  # mutation analysis (through the runner) and text coverage
     ("harness.cli", "harness.pytest_plugin"),
 ]
 # Third-party packages a layer must not need: the language is loaded by `lint`, which computes nothing.
