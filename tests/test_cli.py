@@ -119,3 +119,12 @@ def test_shipped_schema_is_current_and_accepts_the_library():
         assert not errors, f"{path}: {errors[0].message}"
     bad = yaml.safe_load((ROOT / "tests" / "invalid" / "unknown-field.yaml").read_text())
     assert list(validator.iter_errors(bad)), "the schema must reject an unknown field"
+
+
+def test_a_reader_that_goes_away_ends_the_command_quietly():
+    """`claimcheck kinds | true`, a reader gone before the first line: no traceback and no "internal error"
+    (exit 3), but 141 (128 + SIGPIPE)."""
+    command = f"{sys.executable} -m harness.cli kinds | true; exit ${{PIPESTATUS[0]}}"
+    done = subprocess.run(["bash", "-c", command], capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert done.returncode == 141, done.stderr
+    assert "internal error" not in done.stderr and "Traceback" not in done.stderr

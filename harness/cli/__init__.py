@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import fnmatch
 import json
+import os
 import sqlite3
 import sys
 import tempfile
@@ -42,6 +43,7 @@ SPEC_ERROR = 2  # an invalid spec or bad usage (an output path that cannot be wr
 INTERNAL_ERROR = 3  # a bug in claimcheck: never 1
 NOTHING_SELECTED = 5  # no claim to check (pytest's "no tests collected")
 INTERRUPTED = 130  # Ctrl-C: 128 + SIGINT
+BROKEN_PIPE = 141  # the reader of the output closed it: 128 + SIGPIPE, as a shell reports a command killed so
 err = Console(stderr=True, highlight=False)
 out = Console(highlight=False)
 
@@ -85,6 +87,9 @@ class _Main(click.Group):
         except KeyboardInterrupt:
             err.print("interrupted")
             sys.exit(INTERRUPTED)
+        except BrokenPipeError:  # `claimcheck kinds | head`: the reader has gone; say nothing more
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # Python's own flush at exit fails too
+            sys.exit(BROKEN_PIPE)
         except Exception as exc:
             err.print(Text(printable(traceback.format_exc()), style="dim"), soft_wrap=True)
             message = f"internal error (a bug in claimcheck): {type(exc).__name__}: {exc}"
