@@ -1,12 +1,11 @@
 """LaTeX input: a formula such as \\frac{1}{2} m \\dot{x}^2 -> the Python `ast` tree of m*x_dot**2/2.
 
-The formula is parsed by the lark grammar `latex.lark` (LALR: one tree or an error, never a guess) and
-its tree is translated node by node into the `ast` expression that the whitelist parser visits, so
-that LaTeX gets every check SymPy syntax gets (declared names, the vocabulary, the size bounds). This
-module builds no SymPy object and evaluates nothing. Names: a digit subscript joins the name (m_1 is
-m1, \\theta_{12} theta12), any other subscript is kept after an underscore (p_x is p_x); \\dot, \\ddot
-and \\dddot add _dot, _ddot, _dddot after the subscript (\\ddot{\\theta}_1 and \\ddot{\\theta_1} are
-theta1_ddot).
+The formula is parsed by the lark grammar `latex.lark` (LALR: one tree or an error, never a guess) and its
+tree is translated node by node into the `ast` expression that the whitelist parser visits, so that LaTeX
+gets every check SymPy syntax gets (declared names, the vocabulary, the size bounds). This module builds no
+SymPy object and evaluates nothing. Names: a digit subscript joins the name (m_1 is m1, \\theta_{12}
+theta12), any other subscript is kept after an underscore (p_x is p_x); \\dot, \\ddot and \\dddot add
+_dot, _ddot, _dddot after the subscript (\\ddot{\\theta}_1 and \\ddot{\\theta_1} are theta1_ddot).
 """
 
 from __future__ import annotations
@@ -20,8 +19,7 @@ import lark
 from harness.language.errors import SpecError, cut, printable
 
 MAX_DEPTH = 60  # nesting of groups ({...}, (...), \frac, ...): the whitelist parser's visitor recurses
-# Python's int() reads at most 4300 digits; the whitelist parser's own bound on numbers is lower still
-MAX_DIGITS = 4000
+MAX_DIGITS = 4000  # Python's int() reads at most 4300 digits; the whitelist parser's own bound is lower still
 SHOWN = 120     # characters of the formula quoted in an error
 HINT = "LaTeX input: see the README's section 'LaTeX input' for the notation"
 FUNCTIONS = {"arcsin": "asin", "arccos": "acos", "arctan": "atan", "ln": "log"}  # else the name itself
@@ -36,18 +34,15 @@ BINARY = {"add": ast.Add, "sub": ast.Sub, "mul": ast.Mult, "div": ast.Div}
 
 
 @functools.lru_cache(maxsize=1)
-def _grammar():
+def _grammar():  # cache=True: lark keeps its LALR tables in a temporary file, so only a first process builds them
     text = Path(__file__).with_name("latex.lark").read_text(encoding="utf-8")
-    # cache=True: lark keeps the LALR tables in a temporary file keyed by the grammar and its options, so
-    # that only the first process builds them (a third of a second: lint of one file must stay quick).
     return lark.Lark(text, parser="lalr", propagate_positions=True, maybe_placeholders=False, cache=True)
 
 
 def translate(text, is_declared, is_function):
-    """The `ast` trees of a formula: [expr], or [lhs, rhs] for 'lhs = rhs'.
-
-    is_declared(name) and is_function(name) say what the claim's context knows: f(x) is a call only
-    for a declared function (else a product), and e is Euler's number only when no e is declared."""
+    """The `ast` trees of a formula: [expr], or [lhs, rhs] for 'lhs = rhs'. is_declared(name) and
+    is_function(name) say what the claim's context knows: f(x) is a call only for a declared function
+    (else a product), and e is Euler's number only when no e is declared."""
     if not isinstance(text, str) or not text.strip():
         raise SpecError(f"'tex' must be a non-empty string, got {text!r}", hint=HINT)
     tree = _parsed(text)
@@ -59,14 +54,13 @@ def translate(text, is_declared, is_function):
 
 @functools.lru_cache(maxsize=4096)
 def _parsed(text):
-    """The parse tree of a formula, kept: the loader and the vacuity lint read each formula (the
-    translation does not change the tree)."""
+    """The parse tree of a formula, kept for the vacuity lint, which reads it again (translating keeps it)."""
     try:
         return _grammar().parse(text)
     except lark.exceptions.UnexpectedInput as exc:
         ended = isinstance(exc, lark.exceptions.UnexpectedEOF) or getattr(getattr(exc, "token", None), "type", "") == "$END"
-        column = len(text) + 1 if ended else exc.column
-        raise SpecError(_located(text, column, _unexpected(text, exc, ended)), hint=HINT) from None
+        raise SpecError(_located(text, len(text) + 1 if ended else exc.column, _unexpected(text, exc, ended)),
+                        hint=HINT) from None
 
 
 def _located(text, column, problem):

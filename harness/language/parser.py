@@ -139,10 +139,8 @@ class ExpressionParser:
             raise SpecError(f"a mapping in place of an expression is {{tex: '...'}}, got {value!r}")
         if len(text) > MAX_LENGTH:
             raise SpecError(f"expression longer than {MAX_LENGTH} characters")
-        declared = lambda name: name in self.local or self.table.lookup(name) is not None
-        function = lambda name: (name in self.table.functions or name in vocabulary.FUNCTIONS) and name not in self.local
         from harness.language import latex  # lark, loaded for the files that write LaTeX
-        trees = latex.translate(text, declared, function)
+        trees = latex.translate(text, *self.table.latex_context(self.local))
         if len(trees) > sides:
             raise SpecError(f"an '=' in the expression {text!r}", hint="an equation belongs in a list of equations")
         return trees

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
+from harness.language import vocabulary
 from harness.language.errors import SpecError
 
 FLAGS = ("real", "positive", "nonnegative", "nonzero", "integer", "complex")
@@ -191,6 +192,12 @@ class SymbolTable:
             raise SpecError(f"{decl.name!r} is declared twice", file=file, field=f"symbols.{decl.name}")
         flags = {k: True for k in decl.flags if k in ("real", "positive")}
         self.functions[decl.name] = GenericFunction(decl.name, sp.Function(decl.name, **flags), tuple(args), decl)
+
+    def latex_context(self, local):
+        """(is_declared, is_function) for a LaTeX formula of a claim with its own names local (latex.translate)."""
+        declared = lambda name: name in local or self.lookup(name) is not None
+        function = lambda name: (name in self.functions or name in vocabulary.FUNCTIONS) and name not in local
+        return declared, function
 
     def lookup(self, name):
         """A plain name in an expression: a symbol, a coordinate, or a bare generic function."""

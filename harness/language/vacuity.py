@@ -141,11 +141,8 @@ class _Written:
         if isinstance(text, list):
             return ("list", tuple(self.form(item, given, cancel, used) for item in text))
         if isinstance(text, dict):
-            declared = lambda name: name in self.local or self.table.lookup(name) is not None
-            function = lambda name: ((name in self.table.functions or name in vocabulary.FUNCTIONS)
-                                     and name not in self.local)
             from harness.language import latex  # lark, loaded for the files that write LaTeX
-            tree = latex.translate(written(text), declared, function)[0]
+            tree = latex.translate(written(text), *self.table.latex_context(self.local))[0]
         elif isinstance(text, (int, float)) and not isinstance(text, bool):
             tree = ast.Constant(value=text)
         else:
