@@ -56,6 +56,8 @@ COMMON_CLAIM_FIELDS = {
               "description": "conditions: assumptions for the symbolic check, a filter for sampling"},
     "given": {"type": "object", "propertyNames": NAME, "additionalProperties": EXPR,
               "description": "name -> expression, substituted first"},
+    "line": {"type": "integer", "minimum": 1,
+             "description": "the line of the source text where the claim is printed: `claimcheck coverage` aligns it there"},
 }
 REQUIRED_CLAIM_FIELDS = ["id", "kind", "text"]
 # An erratum says what is wrong and what follows from it; only an erratum has a consequence.
