@@ -24,10 +24,8 @@ claims:
     given: {G: 6.67e-11, M: 6e24, r: 6e6}
     expr: "sqrt(2*G*M/r)"
     value: 1.118e4
-    abs_tolerance: 5
     note: >-
-      Printed to 10 m/s: absolute tolerance 5. The OCR keeps the decimals of 6.67e-11 on the same
-      line, so the radius is read as printed, 6e6 m (not 6.4e6).
+      The OCR keeps the decimals of 6.67e-11 on the same line, so the radius is read as printed, 6e6 m (not 6.4e6).
     expect: false
     consequence: rounding
     erratum: >-
@@ -40,18 +38,15 @@ claims:
     given: {G: 6.67e-11, M: 6e24, r: 6e6}
     expr: "sqrt(2*G*M/r)"
     value: 1.155e4
-    abs_tolerance: 5
   - id: km-per-second
     kind: value
     text: "v = 1.118e4 m/s which is 11.2 km/s"
     expr: "1.118e4/1000"
     value: 11.2
-    abs_tolerance: 0.05
   - id: earth-escape-velocity
     kind: value
     text: "the escape velocity for Earth is 11.2 km/s"
-    note: "Checked with G = 6.674e-11, M = 5.972e24 kg and the mean radius 6.371e6 m; 11.2 has three figures."
+    note: "Checked with G = 6.674e-11, M = 5.972e24 kg and the mean radius 6.371e6 m."
     given: {G: 6.674e-11, M: 5.972e24, r: 6.371e6}
     expr: "sqrt(2*G*M/r)/1000"
     value: 11.2
-    abs_tolerance: 0.05

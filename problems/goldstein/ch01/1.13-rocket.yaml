@@ -88,21 +88,19 @@ claims:
     given: {v: 11200, g: 9.8, vp: 2100}
     expr: "exp((v + 60*g)/vp)"
     value: 274
-    abs_tolerance: 0.5
+    rounded: true
   - id: feet-to-km
     kind: value
     text: "6800 ft/s ... 2.07 km/s which is a more accurate approximation"
     expr: "6800*0.3048/1000"
     value: 2.07
-    abs_tolerance: 0.005
   - id: ratio-296
     kind: value
     text: "2.07 km/s ... yields a ratio of 296"
-    note: "296 is printed to units: absolute tolerance 0.5."
     given: {v: 11200, g: 9.8, vp: 2070}
     expr: "exp((v + 60*g)/vp)"
     value: 296
-    abs_tolerance: 0.5
+    rounded: true
     expect: false
     consequence: rounding
     erratum: >-
@@ -115,7 +113,7 @@ claims:
     given: {v: 11200, g: 9.8, vp: 2070}
     expr: "exp((v + 60*g)/vp)"
     value: 297
-    abs_tolerance: 0.5
+    rounded: true
 unchecked:
   - text: "The rate of lost mass is negative. The velocity is in the negative direction, so, with the two negative signs the term becomes positive."
     reason: sign discussion in prose

@@ -11,19 +11,19 @@ claims:
     kind: value
     text: "Place the neutrino on the x-axis, the electron on the y axis; by Pythagoras the nucleus recoils with a momentum of 2 MeV/c"
     note: >-
-      Page 33 estimated from the page breaks after the marker of page 32. sqrt(1.73^2 + 1.00^2) = 1.998;
-      "2" is printed with one figure: absolute tolerance 0.5, half a unit of its last digit.
+      Page 33 estimated from the page breaks after the marker of page 32. sqrt(1.73^2 + 1.00^2) = 1.998, rounded
+      to 2.
     given: {pe: 1.73, pn: 1.00}
     expr: "sqrt(pe**2 + pn**2)"
     value: 2
-    abs_tolerance: 0.5
+    rounded: true
   - id: angle
     kind: value
     text: "theta = tan^-1 (1.73/1) = 60 (degrees) from the x axis"
     given: {pe: 1.73, pn: 1.00}
     expr: "atan(pe/pn)*180/pi"
     value: 60
-    abs_tolerance: 0.5
+    rounded: true
   - id: recoil-direction
     kind: value
     text: "The nucleus goes in the opposite direction of the vector that makes an angle 60 with the x axis. This is 240 from the x-axis."
@@ -31,16 +31,15 @@ claims:
     given: {pe: 1.73, pn: 1.00}
     expr: "atan2(-pe, -pn)*180/pi + 360"
     value: 240
-    abs_tolerance: 0.5
+    rounded: true
   - id: kinetic-energy
     kind: value
     text: "T = p^2/2m = [2(5.34e-22)]^2/(2 . 3.9e-25) . (1 MeV/1.6e-13 J) . (1e6 eV/1 MeV) = 9.13 eV"
     note: >-
-      u is the MeV/c in kg m/s, M the mass of the nucleus. 9.13 is printed to 0.01: absolute tolerance 0.005.
+      u is the MeV/c in kg m/s, M the mass of the nucleus.
     given: {u: 5.34e-22, M: 3.9e-25}
     expr: "(2*u)**2/(2*M)/1.6e-13*1e6"
     value: 9.13
-    abs_tolerance: 0.005
     expect: false
     consequence: rounding
     erratum: "The printed expression evaluates to 9.1396 eV, which rounds to 9.14 eV, not 9.13 eV."
@@ -51,7 +50,6 @@ claims:
     given: {u: 5.34e-22, M: 3.9e-25}
     expr: "(2*u)**2/(2*M)/1.6e-13*1e6"
     value: 9.14
-    abs_tolerance: 0.005
 unchecked:
   - text: "If you draw a diagram you'll see that the nucleus recoils in the opposite direction of the vector made by the electron plus the neutrino emission."
     reason: momentum conservation stated in prose; its consequences (magnitude and direction) are checked

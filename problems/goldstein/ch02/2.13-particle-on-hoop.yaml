@@ -152,10 +152,9 @@ claims:
   - id: fall-off-angle
     kind: value
     text: "theta0 = cos^-1(2/3) = 48.2 degrees"
-    note: "In degrees; tolerance half a unit of the last printed digit (0.05 degrees)."
+    note: "In degrees."
     expr: "acos(2/3)*180/pi"
     value: 48.2
-    abs_tolerance: 0.05
   - id: height-above-centre
     kind: identity
     text: "if our origin is at the center of the hoop, then the height that it stops touching the hoop is just R cos theta0, or h = R cos(cos^-1(2/3)) = (2/3) R"

@@ -318,10 +318,9 @@ claims:
   - id: fall-off-angle
     kind: value
     text: "theta0 = 60 degrees"
-    note: "In degrees; tolerance half a unit of the last printed digit (0.5 degrees)."
+    note: "In degrees; arccos(1/2) is 60 degrees exactly, so the value is checked exactly."
     expr: "acos(1/2)*180/pi"
     value: 60
-    abs_tolerance: 0.5
   - id: height-centre-of-mass
     kind: identity
     text: "With our origin at the center of the cylinder, the height that the center of mass of the hoop falls off is h_cm = rho cos(60 degrees) = (1/2) rho"

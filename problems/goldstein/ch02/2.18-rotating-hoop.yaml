@@ -61,8 +61,11 @@ claims:
     rhs: "m*a**2*theta_dot**2/2 - (m*a**2*omega**2*sin(theta)**2/2 - m*g*a*cos(theta))"
   - id: hamiltonian
     kind: hamiltonian
-    text: "the 'energy function' has an identical value to the Hamiltonian: H = p^2/(2 m a^2) - (1/2) m a^2 omega^2 sin^2 theta + m g a cos theta"
-    note: "First-principles check: the Legendre transform of L, with p_theta = m a^2 theta', is h written in the momentum."
+    text: "the 'energy function' has an identical value to the Hamiltonian (first-principles check, not printed): H = p^2/(2 m a^2) - (1/2) m a^2 omega^2 sin^2 theta + m g a cos theta"
+    note: >-
+      The text prints only the words ("the 'energy function' has an identical value to the Hamiltonian"), not a formula
+      for H: the formula is this check's, not the text's. First-principles check: the Legendre transform of L, with
+      p_theta = m a^2 theta', is h written in the momentum.
     lagrangian: "m*a**2*(theta_dot**2 + omega**2*sin(theta)**2)/2 - m*g*a*cos(theta)"
     hamiltonian: "p_theta**2/(2*m*a**2) - (m*a**2*omega**2*sin(theta)**2/2 - m*g*a*cos(theta))"
   - id: energy-function-conserved

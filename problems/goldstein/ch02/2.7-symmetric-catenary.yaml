@@ -88,10 +88,9 @@ claims:
   - id: rho-value
     kind: value
     text: "Thus, solved numerically, rho ~ 1.2"
-    note: "The root of rho = coth rho is 1.19968; tolerance half a unit of the printed last digit."
+    note: "The root of rho = coth rho is 1.19968."
     expr: "nsolve(s == coth(s), s, 1)"
     value: 1.2
-    abs_tolerance: 0.05
   - id: beta0-value
     kind: value
     text: "Plugging this in to find beta0, the value is: beta0 ~ 1.51"
@@ -99,7 +98,6 @@ claims:
     given: {rho: 1.2}
     expr: "cosh(rho)/rho"
     value: 1.51
-    abs_tolerance: 0.005
   - id: alpha0-from-beta0
     kind: value
     text: "Since beta0 = 1/alpha0, alpha0 ~ .66"
@@ -107,7 +105,6 @@ claims:
     given: {beta0: 1.51}
     expr: "1/beta0"
     value: 0.66
-    abs_tolerance: 0.005
   - id: tangency
     kind: identity
     text: "Taking the derivative with respect to k, 1 = alpha0 sinh(k alpha0)"
@@ -154,7 +151,6 @@ claims:
     note: "The root of k = cosh(k/sqrt(k^2 - 1)) for k > 1 is 1.8102 (= cosh 1.19968)."
     expr: "nsolve(s == cosh(s/sqrt(s**2 - 1)), s, 2)"
     value: 1.81
-    abs_tolerance: 0.005
   - id: alpha0-from-k
     kind: value
     text: "Since alpha0 = 1/sqrt(k^2 - 1) => alpha0 ~ .66"
@@ -162,7 +158,6 @@ claims:
     given: {k: 1.81}
     expr: "1/sqrt(k**2 - 1)"
     value: 0.66
-    abs_tolerance: 0.005
   - id: hill-curve
     kind: identity
     text: "This graph is arccosh(k)/k = alpha"
@@ -185,7 +180,6 @@ claims:
     note: "First-principles check: the top of the hill alpha = arccosh(k)/k is at k = 1.8102, the root of arccosh k = k/sqrt(k^2 - 1)."
     expr: "nsolve(acosh(s) == s/sqrt(s**2 - 1), s, 2)"
     value: 1.81
-    abs_tolerance: 0.005
   - id: hill-top-alpha
     kind: value
     text: "alpha0 ~ .66 (the height of the hill arccosh(k)/k)"
@@ -193,7 +187,6 @@ claims:
     given: {K: "nsolve(acosh(s) == s/sqrt(s**2 - 1), s, 2)"}
     expr: "acosh(K)/K"
     value: 0.66
-    abs_tolerance: 0.005
 unchecked:
   - text: >-
       In terms of the dimensionless quantities rho = x2/a, beta = 1/alpha = y2/x2, the equation is y0 = a cosh(x0/a),

@@ -151,6 +151,16 @@ claims:
     note: "First-principles check of the expansion: omega_prec/C of the exact difference tends to (3/2) sqrt(m r^3/k) as C -> 0."
     lhs: "limit((sqrt(k/(m*r**3) + 4*C) - sqrt(k/(m*r**3) + C))/C, C, 0)"
     rhs: "3/2*sqrt(m*r**3/k)"
+  - id: radial-faster-than-orbital
+    kind: identity
+    text: "the radial oscillations take on a higher angular velocity than the orbital angular velocity: omega_r > omega_orb"
+    note: >-
+      Checked as omega_r^2 - omega_orb^2 = 3C, with omega_r = sqrt(k/(m r^3) + 4C) (radial-angular-velocity) and
+      omega_orb = sqrt(k/(m r^3) + C) (orbital-angular-velocity): both are positive, so omega_r > omega_orb exactly when
+      C > 0, as it is (declared positive).
+    given: {wr: "sqrt(k/(m*r**3) + 4*C)", worb: "sqrt(k/(m*r**3) + C)"}
+    lhs: "wr**2 - worb**2"
+    rhs: "3*C"
   - id: precession-frequency
     kind: identity
     text: "Therefore, omega_prec = 3C/(2 omega0) -> f_prec = 3C/(4 pi omega0), where omega0 = sqrt(k/(m r^3))"
@@ -233,5 +243,5 @@ unchecked:
     reason: "qualitative argument about nearly circular orbits"
   - text: "To find the precession frequency, I'm going to subtract the orbital angular velocity from the radial angular velocity, omega_prec = omega_r - omega_orb"
     reason: "the definition of the precession rate used; its evaluation is checked in precession-difference and precession-leading-order"
-  - text: "Because the radial oscillations take on a higher angular velocity than the orbital angular velocity ... the orbit precesses opposite the direction of the orbital motion"
-    reason: "an inequality (omega_r > omega_orb for C > 0) and its physical interpretation; not an equality the harness checks"
+  - text: "the orbit is very nearly circular but the radial extrema comes a tiny bit more than once per period. This means that the orbit precesses opposite the direction of the orbital motion."
+    reason: "the physical interpretation of omega_r > omega_orb, in prose; the inequality itself is radial-faster-than-orbital"

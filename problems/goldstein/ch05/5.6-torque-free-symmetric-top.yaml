@@ -327,12 +327,38 @@ claims:
     text: "d = (I3 - I1)/I1 s = (.00327)(5) = 1.6 cm"
     note: >-
       (I3 - I1)/I1 = 0.00327 (the data of Goldstein's Section 5.6) and s = 5 m (half the 10 m amplitude, as the text
-      assumes); the value 0.01635 m is in cm. Half a unit of the printed last digit: 0.05 cm. The problem asks to show
-      "never more than 1.5 cm"; the text gets 1.6 cm (not a claim about the arithmetic).
+      assumes); the value 0.01635 m is in cm, 1.6 to the printed digit. That it is more than the 1.5 cm the text sets
+      out to show is separation-bound.
     given: {k: "0.00327", sm: "5"}
     expr: "k*sm*100"
     value: 1.6
-    abs_tolerance: 0.05
+  - id: separation-bound
+    kind: value
+    text: >-
+      To show that the Earth's rotation axis and axis of angular momentum are never more than 1.5cm apart on the Earth's
+      surface ... d = (I3 - I1)/I1 s = (.00327)(5) = 1.6 cm
+    note: >-
+      The bound d <= 1.5 cm, checked as max(d, 1.5 cm) = 1.5 cm, with max(x, y) written (x + y + |x - y|)/2 and d in cm
+      from the text's own data (as in separation-value). 1.5 is held to its printed digit: the bound passes for
+      d <= 1.55 cm.
+    given: {k: "0.00327", sm: "5"}
+    expr: "(k*sm*100 + 1.5 + Abs(k*sm*100 - 1.5))/2"
+    value: 1.5
+    expect: false
+    consequence: result
+    erratum: >-
+      The solution sets out to show that the axes are never more than 1.5 cm apart (the problem's claim), and its own
+      numbers give d = 0.00327 x 5 m = 1.635 cm, which it prints as 1.6 cm: more than 1.5 cm, so the conclusion it
+      announces does not follow from its result. With (I3 - I1)/I1 = 0.00327, d <= 1.5 cm needs s <= 4.6 m, not the
+      assumed 5 m (half the 10 m amplitude); the text does not remark on the discrepancy.
+  - id: separation-bound-corrected
+    kind: value
+    text: "(corrected) with the text's data the axes are never more than 1.6 cm apart: d = 1.635 cm"
+    corrects: separation-bound
+    note: "max(d, 1.6 cm) = 1.6 cm to the printed digit (d <= 1.65 cm), as in separation-bound."
+    given: {k: "0.00327", sm: "5"}
+    expr: "(k*sm*100 + 1.6 + Abs(k*sm*100 - 1.6))/2"
+    value: 1.6
   - id: kinetic-energy-constant
     kind: identity
     text: "Force free motion means the angular momentum vector L is constant in time and stationary, as well as the rotational kinetic energy ... T = (1/2) omega . L is constant"

@@ -197,10 +197,11 @@ claims:
     text: "Chapel Hill has a latitude of 36 degrees, a Foucault pendulum takes T_Foucault = 24 hours/sin 36 degrees ~ 41 hours to make a full revolution"
     note: >-
       The text's inputs: T_Earth = 24 hours (the solar day, not the sidereal day of 23.93 hours) and sin lambda = sin 36
-      degrees (= cos theta). 24/sin 36 degrees = 40.83.
+      degrees (= cos theta). 24/sin 36 degrees = 40.83. The text calls it approximate ("~"): two significant figures,
+      those of its data, ±0.5 hours.
     expr: "24/sin(36*pi/180)"
     value: 41
-    abs_tolerance: 0.5
+    inputs: ["24 hours", "36 degrees"]
 unchecked:
   - text: "The Foucault pendulum is a swinging weight supported by a long wire ... The plane of the pendulum gradually rotates, demonstrating the Earth's rotation."
     reason: "description in prose"

@@ -89,6 +89,22 @@ claims:
       H: "(p_psi - m*c**2*omega)**2/(2*m*(a**2 + c**2)) - m*c**2*omega**2/2 - m*g*c*(psi - omega*t)"
     lhs: "diff(H, t)"
     rhs: "m*g*c*omega"
+  - id: lab-not-total-energy
+    kind: identity
+    text: "This is dependent on time, therefore it is not the total energy: H_lab - (T + U) = m c^2 omega (psi' - omega)"
+    note: >-
+      The text asserts only that H_lab is not the total energy; the difference is this check's, not printed. H_lab is
+      the corrected one (lab-hamiltonian-corrected) at p = m a^2 psi' + m c^2 (psi' - omega) (lab-momentum), and T + U
+      the lab's T = m a^2 psi'^2/2 + m c^2 (psi' - omega)^2/2 and U = -m g c (psi - omega t). The difference,
+      m c^2 omega theta' (psi' - omega = theta'), vanishes only when the cylinder stands still or the particle does
+      not move along the track. (Time dependence does not by itself rule out an energy; the conclusion is right here.)
+    given:
+      pl: "m*a**2*psi_dot + m*c**2*(psi_dot - omega)"
+      H: "(pl + m*c**2*omega)**2/(2*m*(a**2 + c**2)) - m*c**2*omega**2/2 - m*g*c*(psi - omega*t)"
+      T: "m*a**2*psi_dot**2/2 + m*c**2*(psi_dot - omega)**2/2"
+      U: "-m*g*c*(psi - omega*t)"
+    lhs: "H - (T + U)"
+    rhs: "m*c**2*omega*(psi_dot - omega)"
   # --- rotating frame: theta, the angle with respect to the cylinder
   - id: rot-angle
     kind: identity
@@ -152,7 +168,5 @@ claims:
     quantity: "(p_theta - m*a**2*omega)**2/(2*m*(a**2 + c**2)) - m*a**2*omega**2/2 - m*g*c*theta"
     hamiltonian: "(p_theta - m*a**2*omega)**2/(2*m*(a**2 + c**2)) - m*a**2*omega**2/2 - m*g*c*theta"
 unchecked:
-  - text: "[H_lab] is dependent on time, therefore it is not the total energy."
-    reason: "an identification of the physical nature in prose (H_lab differs from T + U by terms in omega psi'); its time dependence is checked above"
   - text: "Identify the physical nature of the Hamiltonian in each case (the rotating-frame H is conserved)"
     reason: "the text gives no identification beyond 'conserved'; nothing further to check"

@@ -88,13 +88,29 @@ claims:
     note: "J = oint p_r dlambda over the ellipse p_r = +-sqrt(2m(eps - k lambda^2/2)), between the turning points +-sqrt(2 eps/k)."
     lhs: "2*integrate(sqrt(2*m*(eps - k*x**2/2)), (x, -sqrt(2*eps/k), sqrt(2*eps/k)))"
     rhs: "2*pi*eps*sqrt(m/k)"
+  - id: energy-in-action-printed
+    kind: identity
+    text: "This energy is the effect on the frequency, so following section 10.6, eps = J omega"
+    note: >-
+      OCR 'ε =Jω', read as printed: eps = J omega, omega = sqrt(k/m) (the frequency of the oscillation, as in the motion
+      below). The OCR keeps the denominators of this page on lines of their own ('J = 2πε√m' then 'k', 'τ =∂J' then
+      '∂ε= 2π'); after 'ε =Jω' comes the next sentence, so no 2 pi was printed under it. Checked with the J of the
+      next line, J = 2 pi eps sqrt(m/k).
+    given: {omega: "sqrt(k/m)", J: "2*pi*eps*sqrt(m/k)"}
+    lhs: "J*omega"
+    rhs: eps
+    expect: false
+    consequence: step
+    erratum: >-
+      A factor 2 pi: for the oscillator of section 10.6, eps = J nu = J omega/(2 pi), with omega = sqrt(k/m) the angular
+      frequency; eps = J omega contradicts the next line, J = 2 pi eps sqrt(m/k), by which J omega = 2 pi eps. The
+      lines after it (the action, the period 2 pi sqrt(m/k) and the motion with sqrt(J/(pi m omega))) follow from
+      eps = J omega/(2 pi).
   - id: energy-in-action
     kind: identity
-    text: "following section 10.6, eps = J omega/(2 pi), omega = sqrt(k/m)"
-    note: >-
-      OCR prints 'ε =Jω' with nothing after it. Read as eps = J omega/(2 pi) (Goldstein's section 10.6 for the oscillator),
-      which is what the next line J = 2 pi eps sqrt(m/k) says; read literally, eps = J omega would contradict that line,
-      so the missing 2 pi is taken as lost in the OCR, not as an error of the source.
+    text: "(corrected) following section 10.6, eps = J omega/(2 pi), omega = sqrt(k/m)"
+    corrects: energy-in-action-printed
+    note: "Goldstein's section 10.6 for the oscillator, E = J nu with nu = omega/(2 pi); the J of the next line."
     given: {omega: "sqrt(k/m)", J: "2*pi*eps*sqrt(m/k)"}
     lhs: "J*omega/(2*pi)"
     rhs: eps
