@@ -201,8 +201,10 @@ def main(ctx, color):
 @click.option("--executor", type=click.Choice(EXECUTOR_CHOICES), default=EXECUTOR_CHOICES[0], show_default=True,
               help="local: forked workers here; dask: a Dask cluster (the README's Beyond one machine).")
 @click.option("--scheduler", metavar="ADDRESS", help="With --executor dask: its scheduler (default: a LocalCluster).")
+@click.option("--mutation", "mutation_path", type=click.Path(exists=True, dir_okay=False),
+              help="A mutation report (claimcheck mutate --json) whose claim strengths the HTML report shows.")
 def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, patterns, kind, backend, cache_dir, no_cache,
-        executor, scheduler):
+        executor, scheduler, mutation_path):
     """Check the claims under PATHS (default: problems/)."""
     from harness import backends
     from harness.report import json_report as reports
@@ -210,6 +212,7 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
     for path, option in ((json_path, "--json"), (junit_path, "--junit"), (html_dir, "--html")):
         if path:
             _writable(path, option, folder=option == "--html")
+    mutation = mutate.read_mutation(mutation_path) if mutation_path else None
     try:
         chosen = backends.choose(backend)
     except backends.BackendUnavailable as exc:
@@ -234,7 +237,7 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
         reports.write_junit(junit_path, results, seconds)
     if html_dir:
         from harness.report import write_html
-        err.print(Text(printable(f"HTML report: {write_html(html_dir, report)}", keep="")), soft_wrap=True)
+        err.print(Text(printable(f"HTML report: {write_html(html_dir, report, mutation)}", keep="")), soft_wrap=True)
     _print_summary(results, report["summary"], seconds, notice)
     sys.exit(0 if report["summary"]["mismatches"] == 0 else 1)
 
@@ -403,14 +406,17 @@ def _print_summary(results, totals, seconds, notice=None):
 @click.argument("results", type=click.Path(exists=True, dir_okay=False))
 @click.option("--html", "html_dir", type=click.Path(file_okay=False), help="Write the HTML report to DIR/index.html.")
 @click.option("--github", is_flag=True, help="Print a GitHub Actions ::error annotation for each mismatch.")
-def report(results, html_dir, github):
+@click.option("--mutation", "mutation_path", type=click.Path(exists=True, dir_okay=False),
+              help="A mutation report (claimcheck mutate --json) whose claim strengths the HTML report shows.")
+def report(results, html_dir, github, mutation_path):
     """Render a saved JSON report (from `claimcheck run --json`)."""
     from harness.report import annotations, write_html
     from harness.report.json_report import summary
     data = _read_report(results)
+    mutation = mutate.read_mutation(mutation_path) if mutation_path else None
     if html_dir:
         _writable(html_dir, "--html", folder=True)
-        err.print(Text(printable(f"HTML report: {write_html(html_dir, data)}", keep="")), soft_wrap=True)
+        err.print(Text(printable(f"HTML report: {write_html(html_dir, data, mutation)}", keep="")), soft_wrap=True)
     if github:
         for line in annotations(data):
             click.echo(line)

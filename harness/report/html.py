@@ -23,6 +23,7 @@ from markupsafe import Markup, escape
 
 from harness.language.verdicts import CONSEQUENCE_LABELS, Verdict, describe_consequences
 from harness.report.json_report import errata_by_consequence, proof_rates, write_atomic
+from harness.report.strength import mutation_totals, problem_strength, strength, strengths_of
 from harness.settings import backend_title as title
 
 VERDICTS = [str(v) for v in Verdict]
@@ -196,7 +197,7 @@ def _claim_link(claim_id, stem):
     return {"id": claim_id, "href": ("#" if on_page else "../index.html#") + quote(claim_id, safe="/")}
 
 
-def _card(claim, corrected_by, stem):
+def _card(claim, corrected_by, stem, strengths=None):
     verdict = claim.get("verdict", "error")
     steps = []
     for index, part in enumerate(claim.get("steps") or []):
@@ -216,7 +217,8 @@ def _card(claim, corrected_by, stem):
         "detail": claim.get("detail", ""), "seconds": claim.get("seconds"), "page": (claim.get("source") or {}).get("page"),
         "math": _math_entries(claim), "steps": steps, "multi_step": len(steps) > 1, "dimensions": _dimensions(claim),
         "backends": _backends(claim), "samples": sum((p.get("valid_samples") or 0) for p in claim.get("steps") or []),
-        "counterexample": _counterexample(claim.get("counterexample"))
+        "counterexample": _counterexample(claim.get("counterexample")),
+        "strength": strength((strengths or {}).get(claim["id"])),
     }
 
 
@@ -382,12 +384,16 @@ def _common(report):
     return {"title": "claimcheck report", "verdicts": VERDICTS, "colors": COLORS, "report_version": report.get("version")}
 
 
-def context(report, claims=None, problems=None):
-    """The index page's values (claims and problems: the report's, when already at hand)."""
+def context(report, claims=None, problems=None, mutation=None):
+    """The index page's values (claims and problems: the report's, when already at hand; mutation: a mutation
+    report, for the problems' strength)."""
     if claims is None:
         claims = report.get("claims") or []
     if problems is None:
         problems = _problems(claims)
+    strengths = strengths_of(mutation)
+    for problem in problems:
+        problem["strength"] = problem_strength(problem, strengths)
     run, summary = report.get("run") or {}, _summary(report, claims)
     versions = run.get("versions") or {}
     return {
@@ -397,7 +403,9 @@ def context(report, claims=None, problems=None):
         "problems": problems, "chart": _chart(_chapters(problems)), "rates": _rates(claims, summary),
         "lists": _lists(claims, {p["stem"]: p["href"] for p in problems}),
         "kinds": sorted({c.get("kind", "") for c in claims}), "consequences": list(CONSEQUENCE_LABELS.values()),
+        "mutation": mutation_totals(mutation, strengths),
     }
+
 
 
 @functools.lru_cache(maxsize=1)
@@ -417,26 +425,27 @@ def _render(template, values, script=None):
                                                          script_source=Markup(source))
 
 
-def render_html(report) -> str:
+def render_html(report, mutation=None) -> str:
     """The index page, as a string."""
-    return _render("index.html.j2", context(report), _index_script())
+    return _render("index.html.j2", context(report, mutation=mutation), _index_script())
 
 
-def report_files(report):
-    """(path, text) of every file of the report, the index last: problems/<stem>.html, claims.js, index.html."""
-    claims = report.get("claims") or []
+def report_files(report, mutation=None):
+    """(path, text) of every file of the report, the index last: problems/<stem>.html, claims.js, index.html.
+    mutation: a mutation report (`claimcheck mutate --json`): each card then shows its claim's strength."""
+    claims, strengths = report.get("claims") or [], strengths_of(mutation)
     problems = _problems(claims)
     corrected_by = {}
     for claim in claims:
         if claim.get("corrects"):
             corrected_by.setdefault(claim["corrects"], []).append(claim["id"])
     for i, problem in enumerate(problems):
-        cards = [_card(c, corrected_by, problem["stem"]) for c in problem["claims"]]
+        cards = [_card(c, corrected_by, problem["stem"], strengths) for c in problem["claims"]]
         values = {**_common(report), "p": {**problem, "cards": cards},
                   "previous": _neighbour(problems, i - 1), "next": _neighbour(problems, i + 1)}
         yield problem["href"], _render("problem.html.j2", values)
     yield "claims.js", claims_script(claims, problems)
-    yield "index.html", _render("index.html.j2", context(report, claims, problems), _index_script())
+    yield "index.html", _render("index.html.j2", context(report, claims, problems, mutation), _index_script())
 
 
 def _neighbour(problems, i):
@@ -446,14 +455,15 @@ def _neighbour(problems, i):
     return {"href": PurePosixPath(problems[i]["href"]).name, "label": problems[i]["label"]}
 
 
-def write_html(directory, report) -> Path:
+def write_html(directory, report, mutation=None) -> Path:
     """Write the report's pages into DIRECTORY (index.html, claims.js, problems/); returns the index's path.
+    mutation: a mutation report, shown as each claim's strength.
 
     Each file is written whole or not at all, the index last, so that it never links to a page not written yet.
     """
     directory = Path(directory)
     (directory / "problems").mkdir(parents=True, exist_ok=True)
-    for name, text in report_files(report):
+    for name, text in report_files(report, mutation):
         write_atomic(directory / name, text.encode("utf-8", "backslashreplace"))  # a lone surrogate as \udXXX
     return directory / "index.html"
 
