@@ -63,7 +63,7 @@ def run_context(settings: Settings) -> dict:
     settings = backends.resolve(settings)
     return {"code": code_fingerprint(), "versions": backends.versions(settings.backends),
             "settings": {"seed": settings.seed, "samples": settings.samples, "timeout": settings.timeout,
-                         "backends": list(settings.backends or ())}}
+                         "backends": list(settings.backends or ()), "shrink": settings.shrink}}
 
 
 def claim_key(claim: Claim, context: dict) -> str:

@@ -116,7 +116,7 @@ class Engine:
         needed = min(self.settings.samples, size) if size is not None else self.settings.samples
         special = sampling.singular_points(values + conditions, symbols)
         result = sampling.search(probe, declarations, samples=self.settings.samples, seed_value=self.seed,
-                                 special=special)
+                                 special=special, shrink=self.settings.shrink)
         result.needed = needed
         result.rests_on_integral = integral
         if result.point is not None and not integral and not self._recheck(sides, result, tolerance):

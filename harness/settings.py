@@ -21,6 +21,7 @@ class Settings:
     seed: int = 0           # the same seed gives the same verdicts and counterexamples
     timeout: float = 60.0   # seconds per claim; a claim that runs over is inconclusive
     backends: tuple[str, ...] | None = None  # None: every installed backend (harness.backends.resolve)
+    shrink: bool = True     # shrink a counterexample to simple values; mutation analysis needs the verdict only
 
     @property
     def symbolic_budget(self) -> float:

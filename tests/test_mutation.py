@@ -167,6 +167,10 @@ def test_the_command_reports_kills_survivors_and_equivalents(mutated):
     assert totals["killed"] == sum(c["killed"] for c in report["claims"])
     assert totals["kill_rate"] == round(totals["killed"] / (totals["killed"] + totals["survived"]), 4)
     assert report["operators"]["last-digit"]["survived"] >= 1
+    assert rounded["explained"] == "its tolerance of 0.5 lets any slip of the last digit through"
+    weak = [c for c in report["claims"] if c["survived"]]
+    assert totals["unexplained"] == sum(1 for c in weak if not c["explained"])
+    assert "explained: its tolerance of 0.5" in output and "not explained by a 'survivors' key" in output
     assert "Claims with surviving mutants" in output and "slips/rounded" in output and "kill rate" in output
 
 
@@ -196,6 +200,7 @@ def test_the_html_report_shows_each_claims_strength(mutated, tmp_path):
     decided = rounded["killed"] + len(rounded["survived"])
     assert f"{rounded['killed']} of {decided} slips caught" in page and "survived: " in page
     assert rounded["survived"][0]["mutant"] in page and "equivalent (the same claim; not counted)" in page
+    assert "why they survive: its tolerance of 0.5 lets any slip of the last digit through" in page
     index = (with_strength / "index.html").read_text()
     totals = report["totals"]
     assert ">strength</th>" in index and f"({totals['killed']}/{totals['killed'] + totals['survived']})" in index

@@ -396,7 +396,7 @@ def analyse(claims, settings, *, per_claim=DEFAULT_PER_CLAIM, jobs=1, cache=None
     entries, to_check = [], []
     for claim, record in zip(measured, originals):
         entry = {"id": claim.global_id, "kind": claim.kind, "file": claim.file, "verdict": record["verdict"],
-                 "skipped": None, "mutants": [], "invalid": 0}
+                 "skipped": None, "mutants": [], "invalid": 0, "explained": claim.raw.get("survivors")}
         entries.append(entry)
         if record["verdict"] not in HOLDS:
             entry["skipped"] = f"the claim itself is {record['verdict']}"
@@ -412,7 +412,9 @@ def analyse(claims, settings, *, per_claim=DEFAULT_PER_CLAIM, jobs=1, cache=None
             else:
                 to_check.append(mutant)
     mutant_start = time.perf_counter()
-    for mutant, record in zip(to_check, _checked([m.claim for m in to_check], settings, jobs, cache, executor,
+    # A mutant needs its verdict only: its counterexample, still confirmed at 50 digits, is not shrunk.
+    unshrunk = dataclasses.replace(settings, shrink=False)
+    for mutant, record in zip(to_check, _checked([m.claim for m in to_check], unshrunk, jobs, cache, executor,
                                                   progress, "mutants")):
         mutant.record, mutant.status = record, _status(record["verdict"])
     seconds = time.perf_counter() - start
@@ -443,7 +445,8 @@ def _counts(mutants):
 def _totals(mutants, claims_out):
     return {"claims": len(claims_out), "measured": sum(1 for c in claims_out if c["strength"] is not None),
             "skipped": sum(1 for c in claims_out if c["skipped"]), "invalid": sum(c["invalid"] for c in claims_out),
-            "with_survivors": sum(1 for c in claims_out if c["survived"]), **_counts(mutants)}
+            "with_survivors": sum(1 for c in claims_out if c["survived"]),
+            "unexplained": sum(1 for c in claims_out if c["survived"] and not c["explained"]), **_counts(mutants)}
 
 
 def _claim_entry(entry):

@@ -115,6 +115,7 @@ def print_mutation(report):
         for c in weak:
             survivors = "\n".join(f"{m['operator']} @ {m['field']}: {m['what']} → {_short(m['mutant'])}"
                                   for m in c["survived"])
+            survivors += f"\nexplained: {_short(c['explained'])}" if c["explained"] else "\nnot explained"
             table.add_row(Text(printable(c["id"])), f"{c['killed']}/{c['killed'] + len(c['survived'])}",
                           Text(survivors))
         cli.out.print(table)
@@ -131,6 +132,7 @@ def print_mutation(report):
     cli.out.print(Text(printable(
         f"kill rate {_percent(totals['kill_rate'])}: {totals['killed']} of {totals['killed'] + totals['survived']} "
         f"decided mutants killed, over {totals['measured']} claims ({totals['with_survivors']} with survivors, "
+        f"{totals['unexplained']} of them not explained by a 'survivors' key, "
         f"{totals['skipped']} skipped, {totals['invalid']} invalid mutants discarded); {run['checked']} mutants "
         f"checked in {run['mutant_seconds']:.1f} s ({run['mutants_per_second']:.2f}/s), {run['seconds']:.1f} s in all",
         keep="")), soft_wrap=True)

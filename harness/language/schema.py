@@ -56,6 +56,8 @@ COMMON_CLAIM_FIELDS = {
               "description": "conditions: assumptions for the symbolic check, a filter for sampling"},
     "given": {"type": "object", "propertyNames": NAME, "additionalProperties": EXPR,
               "description": "name -> expression, substituted first"},
+    "survivors": {"type": "string", "minLength": 1,
+                  "description": "why the slips that survive `claimcheck mutate` do not make the claim weak"},
     "line": {"type": "integer", "minimum": 1,
              "description": "the line of the source text where the claim is printed: `claimcheck coverage` aligns it there"},
 }

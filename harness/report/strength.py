@@ -25,6 +25,7 @@ def strength(entry):
     return {"killed": killed, "decided": decided, "percent": f"{100 * killed / decided:.0f}%" if decided else None,
             "skipped": str(entry["skipped"]) if entry.get("skipped") else None,
             "equivalent": len(listed("equivalent")), "undecided": len(listed("undecided")),
+            "explained": str(entry["explained"]) if entry.get("explained") else None,
             "survived": [{key: str(m.get(key) or "") for key in ("operator", "field", "what", "mutant")} for m in survived]}
 
 

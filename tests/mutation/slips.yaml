@@ -33,6 +33,7 @@ claims:
     expr: "sqrt(2)"
     value: 1.41
     abs_tolerance: 0.5
+    survivors: "its tolerance of 0.5 lets any slip of the last digit through"
   - id: printed-wrong
     kind: identity
     text: "an erratum: never mutated"
