@@ -21,6 +21,7 @@ from importlib import resources
 from pathlib import Path
 
 from harness import backends
+from harness.language.schema import PROSE_FIELDS
 from harness.language.spec import Claim
 from harness.language.verdicts import Verdict
 from harness.settings import CACHE_DIRECTORY, Settings
@@ -69,7 +70,8 @@ def run_context(settings: Settings) -> dict:
 def claim_key(claim: Claim, context: dict) -> str:
     # The global id too: the sampler's seed is derived from it, so that the same claim in two files is sampled
     # at different points (and a cached record must equal what a cold run would write for this claim).
-    content = {"id": claim.global_id, "claim": claim.raw, "declarations": claim.problem.declared, "run": context}
+    said = {k: v for k, v in claim.raw.items() if k not in PROSE_FIELDS}
+    content = {"id": claim.global_id, "claim": said, "declarations": claim.problem.declared, "run": context}
     text = json.dumps(_plain(content), sort_keys=True, ensure_ascii=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()
 

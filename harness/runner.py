@@ -82,10 +82,6 @@ def record(claim: Claim, outcome: Outcome, seconds: float, backends: tuple[str, 
         "expect": claim.expect,
         "verdict": str(outcome.verdict),
         "ok": is_ok(claim.expect, outcome.verdict),
-        "text": claim.text,
-        "note": claim.note,
-        "erratum": claim.erratum,
-        "consequence": claim.consequence,
         "steps": _cut_texts([p.as_dict() for p in outcome.parts]) if outcome.parts else None,
         "failing_step": outcome.failing_part,
         "proved_alone": outcome.proved_alone(backends),
@@ -99,10 +95,12 @@ def record(claim: Claim, outcome: Outcome, seconds: float, backends: tuple[str, 
 
 
 def _file_fields(claim: Claim) -> dict:
-    """The fields of a record that come from where the claim is, not from what it says: the verdict
-    cache's key does not cover them, so a cached record takes them from the claim at hand."""
+    """The fields of a record that come from where the claim is and from what it says in words (not what
+    it claims): the verdict cache's key does not cover them, so a cached record takes them from the claim
+    at hand (a Claim, or the ClaimOutline of one in a file that was not parsed)."""
     return {"id": claim.global_id, "file": claim.file, "source": claim.problem.source, "title": claim.problem.title,
-            "corrects": f"{claim.problem.stem}/{claim.corrects}" if claim.corrects else None}
+            "corrects": f"{claim.problem.stem}/{claim.corrects}" if claim.corrects else None,
+            **{name: claim.raw.get(name) for name in ("text", "note", "erratum", "consequence")}}
 
 
 def _reused(stored: dict, claim: Claim) -> dict:

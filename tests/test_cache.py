@@ -46,14 +46,26 @@ def _changed(edit):
 
 @pytest.mark.parametrize("edit", [
     lambda d: d["claims"][0].update(rhs="a**2 + 2*a*x + x**2"),        # a claim field, even an equivalent one
-    lambda d: d["claims"][0].update(text="the square of a binomial"),  # a field the verdict does not read
     lambda d: d["claims"][0].update(where=["x > 0"]),
     lambda d: d["symbols"].update(x="positive"),                       # a declaration of the file
     lambda d: d["symbols"].update(b="real"),
     lambda d: d.update(coordinates=["x"]),
-], ids=["field", "text", "where", "declaration", "new-symbol", "coordinates"])
+], ids=["field", "where", "declaration", "new-symbol", "coordinates"])
 def test_changing_what_a_claim_says_or_declares_misses_the_cache(edit):
     assert _key(_changed(edit)) != _key()
+
+
+@pytest.mark.parametrize("edit", [
+    lambda d: d["claims"][0].update(text="the square of a binomial"),
+    lambda d: d["claims"][0].update(note="expanded by hand"),
+    lambda d: d["claims"][1].update(erratum="the cross term is lost", consequence="result"),
+    lambda d: d["claims"][0].update(survivors="none", line=3),
+], ids=["text", "note", "erratum", "survivors-line"])
+def test_what_a_claim_says_in_words_is_not_in_the_key(edit):
+    """No verdict reads them (schema.PROSE_FIELDS); a cached record takes them from the claim at hand."""
+    changed = _changed(edit)
+    for index in (0, 1):
+        assert _key(changed, index=index) == _key(index=index)
 
 
 def test_the_folder_source_and_title_are_not_in_the_key_but_the_global_id_is():
@@ -198,6 +210,13 @@ def test_the_cli_reruns_only_the_file_that_changed(tmp_path):
     touched = json.loads((tmp_path / "touched.json").read_text())["claims"]
     assert {c["id"]: c["cached"] for c in touched} == {
         "one/square": True, "one/square-wrong": True, "two/square": False, "two/square-wrong": True}
+    # Words only (a note, a text): nothing is checked again, and the record says the new words.
+    reworded = _changed(lambda d: d["claims"][0].update(rhs="(a + x)**2", note="as a square", text="reworded"))
+    (library / "two.yaml").write_text(yaml.safe_dump(reworded))
+    run("reworded.json")
+    records = {c["id"]: c for c in json.loads((tmp_path / "reworded.json").read_text())["claims"]}
+    assert all(c["cached"] for c in records.values())
+    assert (records["two/square"]["note"], records["two/square"]["text"]) == ("as a square", "reworded")
     uncached = subprocess.run([sys.executable, "-m", "harness.cli", "run", str(library / "one.yaml"), "--backend",
                                "sympy", "--samples", "8", "--no-cache", "--cache-dir", str(tmp_path / "cache")],
                               capture_output=True, text=True, timeout=600, cwd=tmp_path)

@@ -62,6 +62,9 @@ COMMON_CLAIM_FIELDS = {
              "description": "the line of the source text where the claim is printed: `claimcheck coverage` aligns it there"},
 }
 REQUIRED_CLAIM_FIELDS = ["id", "kind", "text"]
+# What a claim says of itself in words, which no verdict reads: the verdict cache's key leaves them out, and a
+# cached record takes them from the claim at hand (editing a note checks nothing again).
+PROSE_FIELDS = ("text", "note", "erratum", "consequence", "survivors", "line")
 # An erratum says what is wrong and what follows from it; only an erratum has a consequence.
 ERRATUM_RULES = {"allOf": [
     {"if": {"properties": {"expect": {"const": False}}, "required": ["expect"]},
