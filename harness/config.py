@@ -17,6 +17,7 @@ line wins over the table, and the table over the built-in defaults (harness.sett
     junit = "reports/junit.xml"
     html = "reports/html"
     cache_dir = ".claimcheck_cache"
+    source = "../shared/seed/goldstein-solutions.txt"   # the source text: the HTML report's source view
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ import jsonschema
 from harness.settings import BACKEND_CHOICES, EXECUTOR_CHOICES
 
 FILE_NAME = "pyproject.toml"
-PATH_KEYS = ("json", "junit", "html", "cache_dir")  # one path each, relative to the pyproject.toml
+PATH_KEYS = ("json", "junit", "html", "cache_dir", "source")  # one path each, relative to the pyproject.toml
 _PATH = {"type": "string", "minLength": 1}
 SCHEMA = {
     "type": "object",

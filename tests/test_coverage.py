@@ -11,6 +11,8 @@ pinned paraphrase (line: 39), 41 prose.
 """
 
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -243,3 +245,24 @@ def test_the_source_view_in_a_browser(result, tmp_path):
         assert page.evaluate("location.pathname").endswith("/problems/1.1-falling-stone.html")
         assert all(url.startswith(tmp_path.resolve().as_uri()) for url in page.requests()), page.requests()
         assert page.console_errors() == []
+
+
+def test_run_writes_the_source_view_into_its_html_report(tmp_path):
+    """`claimcheck run --source TEXT --html DIR`: source.html beside the pages it links to, linked from the index;
+    a source text named on the command line must exist; one named by [tool.claimcheck] but absent is skipped."""
+    quick = ["--backend", "sympy", "--samples", "5", "--no-cache"]
+    result = CliRunner().invoke(main, ["run", str(PROBLEMS), "--source", str(SOURCE), "--html", str(tmp_path / "h"), *quick])
+    assert result.exit_code in (0, 1), result.output
+    page = (tmp_path / "h" / "source.html").read_text()
+    assert 'href="problems/1.1-falling-stone.html#1.1-falling-stone/energy"' in page
+    assert (tmp_path / "h" / "problems" / "1.1-falling-stone.html").exists()
+    index = (tmp_path / "h" / "index.html").read_text()
+    assert 'id="coverage-totals"' in index and 'href="source.html"' in index
+    missing = CliRunner().invoke(main, ["run", str(PROBLEMS), "--source", str(tmp_path / "none.txt"), "--html",
+                                        str(tmp_path / "m"), *quick])
+    assert missing.exit_code == 2 and "no such file" in missing.output
+    (tmp_path / "pyproject.toml").write_text('[tool.claimcheck]\nsource = "none.txt"\n')
+    configured = subprocess.run([sys.executable, "-m", "harness.cli", "run", str(PROBLEMS), "--html", "c", *quick],
+                                cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert configured.returncode in (0, 1) and "no source view" in configured.stderr
+    assert not (tmp_path / "c" / "source.html").exists() and (tmp_path / "c" / "index.html").exists()

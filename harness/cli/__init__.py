@@ -125,6 +125,9 @@ _backend_option = click.option("--backend", type=click.Choice(BACKEND_CHOICES), 
 _cache_dir_option = click.option(
     "--cache-dir", type=click.Path(file_okay=False), envvar=CACHE_DIRECTORY_ENV, show_envvar=True,
     help=f"The verdict cache's folder (default: {CACHE_DIRECTORY} at the project root).")
+_source_option = click.option("--source", type=click.Path(dir_okay=False),
+                              help="The source text of the claims: the HTML report gets its source view, "
+                                   "source.html, each line coloured by what checks it (claimcheck coverage).")
 
 
 class _Jobs(click.ParamType):
@@ -142,7 +145,8 @@ class _Jobs(click.ParamType):
 _CONFIGURED = {
     "run": {"paths": "paths", "jobs": "jobs", "timeout": "timeout", "samples": "samples", "seed": "seed",
             "backend": "backend", "json": "json_path", "junit": "junit_path", "html": "html_dir",
-            "cache_dir": "cache_dir", "executor": "executor", "scheduler": "scheduler"},
+            "cache_dir": "cache_dir", "executor": "executor", "scheduler": "scheduler", "source": "source"},
+    "coverage": {"paths": "paths", "source": "source"},
     "lint": {"paths": "paths"},
     "explain": {"paths": "paths", "timeout": "timeout", "samples": "samples", "seed": "seed", "backend": "backend"},
     "cache": {},
@@ -203,8 +207,9 @@ def main(ctx, color):
 @click.option("--scheduler", metavar="ADDRESS", help="With --executor dask: its scheduler (default: a LocalCluster).")
 @click.option("--mutation", "mutation_path", type=click.Path(exists=True, dir_okay=False),
               help="A mutation report (claimcheck mutate --json) whose claim strengths the HTML report shows.")
+@_source_option
 def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, patterns, kind, backend, cache_dir, no_cache,
-        executor, scheduler, mutation_path):
+        executor, scheduler, mutation_path, source):
     """Check the claims under PATHS (default: problems/)."""
     from harness import backends
     from harness.report import json_report as reports
@@ -237,9 +242,26 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
         reports.write_junit(junit_path, results, seconds)
     if html_dir:
         from harness.report import write_html
-        err.print(Text(printable(f"HTML report: {write_html(html_dir, report, mutation)}", keep="")), soft_wrap=True)
+        text_coverage = _coverage(source, problems)
+        err.print(Text(printable(f"HTML report: {write_html(html_dir, report, mutation, text_coverage)}", keep="")),
+                  soft_wrap=True)
     _print_summary(results, report["summary"], seconds, notice)
     sys.exit(0 if report["summary"]["mismatches"] == 0 else 1)
+
+
+def _coverage(source, problems):
+    """The text coverage of the loaded problems, for the HTML report's source view; None without a source text.
+    A source text named by [tool.claimcheck] but absent here (a clone without it) is said, and skipped."""
+    if source is None:
+        return None
+    if not Path(source).is_file():
+        if click.get_current_context().get_parameter_source("source").name == "COMMANDLINE":
+            raise click.BadParameter(f"no such file: {source!r}", param_hint="--source")
+        err.print(Text(printable(f"no source view: the source text {source} is not here", keep=""), style="yellow"))
+        return None
+    from harness.audit.coverage import coverage
+    from harness.language.spec import read_outline
+    return coverage(Path(source), [read_outline(p.path) for p in problems])
 
 
 def _executor(name, scheduler):

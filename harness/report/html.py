@@ -384,9 +384,9 @@ def _common(report):
     return {"title": "claimcheck report", "verdicts": VERDICTS, "colors": COLORS, "report_version": report.get("version")}
 
 
-def context(report, claims=None, problems=None, mutation=None):
+def context(report, claims=None, problems=None, mutation=None, coverage=None):
     """The index page's values (claims and problems: the report's, when already at hand; mutation: a mutation
-    report, for the problems' strength)."""
+    report, for the problems' strength; coverage: a text coverage, for the link to the source view)."""
     if claims is None:
         claims = report.get("claims") or []
     if problems is None:
@@ -404,6 +404,7 @@ def context(report, claims=None, problems=None, mutation=None):
         "lists": _lists(claims, {p["stem"]: p["href"] for p in problems}),
         "kinds": sorted({c.get("kind", "") for c in claims}), "consequences": list(CONSEQUENCE_LABELS.values()),
         "mutation": mutation_totals(mutation, strengths),
+        "coverage": (coverage or {}).get("total") if coverage else None,
     }
 
 
@@ -430,9 +431,10 @@ def render_html(report, mutation=None) -> str:
     return _render("index.html.j2", context(report, mutation=mutation), _index_script())
 
 
-def report_files(report, mutation=None):
-    """(path, text) of every file of the report, the index last: problems/<stem>.html, claims.js, index.html.
-    mutation: a mutation report (`claimcheck mutate --json`): each card then shows its claim's strength."""
+def report_files(report, mutation=None, coverage=None):
+    """(path, text) of every file of the report, the index last: problems/<stem>.html, claims.js, source.html
+    (with a coverage), index.html. mutation: a mutation report (`claimcheck mutate --json`): each card then
+    shows its claim's strength; coverage: a text coverage (`claimcheck coverage`), for the source view."""
     claims, strengths = report.get("claims") or [], strengths_of(mutation)
     problems = _problems(claims)
     corrected_by = {}
@@ -445,7 +447,11 @@ def report_files(report, mutation=None):
                   "previous": _neighbour(problems, i - 1), "next": _neighbour(problems, i + 1)}
         yield problem["href"], _render("problem.html.j2", values)
     yield "claims.js", claims_script(claims, problems)
-    yield "index.html", _render("index.html.j2", context(report, claims, problems, mutation), _index_script())
+    if coverage:
+        from harness.report.source_view import source_page  # it renders with this module's environment
+        yield "source.html", source_page(coverage, {p["stem"]: p["href"] for p in problems})
+    yield "index.html", _render("index.html.j2", context(report, claims, problems, mutation, coverage),
+                                _index_script())
 
 
 def _neighbour(problems, i):
@@ -455,15 +461,15 @@ def _neighbour(problems, i):
     return {"href": PurePosixPath(problems[i]["href"]).name, "label": problems[i]["label"]}
 
 
-def write_html(directory, report, mutation=None) -> Path:
-    """Write the report's pages into DIRECTORY (index.html, claims.js, problems/); returns the index's path.
-    mutation: a mutation report, shown as each claim's strength.
+def write_html(directory, report, mutation=None, coverage=None) -> Path:
+    """Write the report's pages into DIRECTORY (index.html, claims.js, problems/, source.html with a coverage);
+    returns the index's path. mutation: a mutation report, shown as each claim's strength.
 
     Each file is written whole or not at all, the index last, so that it never links to a page not written yet.
     """
     directory = Path(directory)
     (directory / "problems").mkdir(parents=True, exist_ok=True)
-    for name, text in report_files(report, mutation):
+    for name, text in report_files(report, mutation, coverage):
         write_atomic(directory / name, text.encode("utf-8", "backslashreplace"))  # a lone surrogate as \udXXX
     return directory / "index.html"
 
