@@ -15,8 +15,13 @@ It prints each wall time, the claims checked (not taken from the cache) and the 
 and exits 1 if the reports of (a) and (b) differ in anything but timings and the cache flag, or if (c)
 checked any claim outside the edited file. --naive-only runs (d) alone.
 
-Issue 11's other figures (the cold run against an older commit, the median refutation time) are not
-measured here yet.
+  (e) refutation: the median worker time (each record's seconds) of a refuted claim, over the library's
+      errata (from the cold run of (a)) and over single-slip variants of a seeded sample of the library's
+      claims that hold (harness.audit.mutation: one slip each, checked as a user's claim is, counterexample
+      shrunk), one job, no cache. --refutation-only runs (e) alone.
+
+The cold run against an older commit (issue 11's ratio) is run by hand: `git worktree add /tmp/old REV`
+and `python bench/perf.py --library problems` there, in the same session.
 """
 
 from __future__ import annotations
@@ -145,6 +150,31 @@ def naive_comparison(library, size, timeout):
     print(f"claimcheck / naive: {ours_s / naive_s:.2f}")
 
 
+def slip_refutations(library, size):
+    """Part (e), its variants: (the worker seconds of each refuted variant, variants checked)."""
+    import random
+
+    from harness.audit.mutation import mutants_of
+    from harness.language.spec import load_library
+    from harness.runner import run_claims
+    from harness.settings import Settings
+    problems, _ = load_library([library])
+    pool = [c for p in problems for c in p.claims if c.expect]
+    variants = []
+    for claim in random.Random(0).sample(pool, min(size, len(pool))):
+        found, _ = mutants_of(claim, seed=0, per_claim=1)
+        variants.extend(m.claim for m in found)
+    results = run_claims(variants, Settings(), jobs=1)
+    return [r["seconds"] for r in results if r["verdict"] == "refuted"], len(variants)
+
+
+def refutation_times(errata_seconds, library, size):
+    import statistics
+    slips, checked = slip_refutations(library, size)
+    print(f"median refuted claim: errata {statistics.median(errata_seconds):.3f} s over {len(errata_seconds)}; "
+          f"single-slip variants {statistics.median(slips):.3f} s over {len(slips)} refuted of {checked} checked")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--library", type=Path, default=ROOT / "problems")
@@ -152,8 +182,18 @@ def main():
     parser.add_argument("--naive", type=int, default=125, metavar="N", help="claims in the sample of (d)")
     parser.add_argument("--naive-only", action="store_true", help="run (d) only")
     parser.add_argument("--timeout", type=float, default=60.0, help="seconds per claim in (d)")
+    parser.add_argument("--slips", type=int, default=300, metavar="N", help="claims whose one slip (e) checks")
+    parser.add_argument("--refutation-only", action="store_true", help="run (e) alone (errata from a quick run)")
     args = parser.parse_args()
     sys.path.insert(0, str(ROOT))
+    if args.refutation_only:
+        from harness.language.spec import load_library
+        from harness.runner import run_claims
+        from harness.settings import Settings
+        problems, _ = load_library([args.library])
+        errata = run_claims([c for p in problems for c in p.claims if not c.expect], Settings(), jobs=1)
+        refutation_times([r["seconds"] for r in errata if r["verdict"] == "refuted"], args.library, args.slips)
+        return
     naive_comparison(args.library, args.naive, args.timeout)
     if args.naive_only:
         return
@@ -174,6 +214,8 @@ def main():
           f"{cold['summary']['mismatches']}")
     for name, seconds, count in rows:
         print(f"{name:40s} {seconds:8.1f} s  {count:4d} checked  {seconds / cold_s:6.3f} x cold")
+    refutation_times([c["seconds"] for c in cold["claims"] if not c["expect"] and c["verdict"] == "refuted"],
+                     args.library, args.slips)
     failures = []
     if without_timing(warm) != without_timing(cold):
         failures.append("the warm report differs from the cold one")
