@@ -21,3 +21,15 @@ claims:
     lagrangian: "m*(r_dot**2 + r**2*phi_dot**2)/2 + e*A*r**2*phi_dot"
     hamiltonian: "p_r**2/(2*m) + (p_phi - e*A*r**2)**2/(2*m*r**2)"
     test: {verdict: proved}
+  - id: degenerate-lagrangian-wrong
+    kind: hamiltonian
+    text: "a Lagrangian in phi without phi' (p_phi = 0) and an H without a p_phi^2 term agree on sum p q' - L; q' = dH/dp refutes it"
+    lagrangian: "m*r_dot**2/2 + k*cos(phi)/r"
+    hamiltonian: "p_r**2/(2*m) - k*cos(phi)/r"
+    test: {verdict: refuted}
+  - id: other-system-in-the-file
+    kind: hamiltonian
+    text: "a Lagrangian in r alone, in a file whose coordinates are r and phi: phi is another system's, not checked"
+    lagrangian: "m*r_dot**2/2 + k/r"
+    hamiltonian: "p_r**2/(2*m) - k/r"
+    test: {verdict: proved}
