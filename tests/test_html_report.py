@@ -562,9 +562,10 @@ def test_report_command_renders_a_saved_json_and_annotates(report, tmp_path):
 
 
 def test_a_real_run_writes_the_html_report(tmp_path):
-    result = subprocess.run([sys.executable, "-m", "harness.cli", "run", "tests/runs/mismatch.yaml", "--samples", "30",
-                             "--json", str(tmp_path / "r.json"), "--html", str(tmp_path / "html")],
-                            capture_output=True, text=True, cwd=ROOT, timeout=600)
+    # Run outside the project, whose [tool.claimcheck] names a source text: its view is not in the JSON.
+    result = subprocess.run([sys.executable, "-m", "harness.cli", "run", str(ROOT / "tests/runs/mismatch.yaml"),
+                             "--samples", "30", "--json", str(tmp_path / "r.json"), "--html", str(tmp_path / "html")],
+                            capture_output=True, text=True, cwd=tmp_path, timeout=600)
     assert result.returncode == 1, result.stdout + result.stderr
     saved = json.loads((tmp_path / "r.json").read_text())
     for claim in saved["claims"]:

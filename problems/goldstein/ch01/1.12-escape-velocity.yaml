@@ -43,6 +43,13 @@ claims:
     text: "v = 1.118e4 m/s which is 11.2 km/s"
     expr: "1.118e4/1000"
     value: 11.2
+    survivors: >-
+      last-digit @ expr (1.118e4 -> 1.117e4) and coefficient @ expr (1000 -> 999): weak by the text. The claim checks
+      the printed conversion 1.118e4 m/s = 11.2 km/s, and 11.2 is printed to three figures, so it holds to +-0.05 by
+      the printed-digit rule: 1.117e4/1000 = 11.17 and 1.118e4/999 = 11.19 both round to 11.2. A slip in the fourth
+      figure of the speed, or of a tenth of a per cent in the divisor, moves the result by 0.01 or 0.02 km/s, below
+      the precision the text prints; a slip in the third figure (1.128e4 gives 11.28) or a wrong power of ten is
+      caught.
   - id: earth-escape-velocity
     kind: value
     text: "the escape velocity for Earth is 11.2 km/s"

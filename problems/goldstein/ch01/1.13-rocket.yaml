@@ -89,6 +89,12 @@ claims:
     expr: "exp((v + 60*g)/vp)"
     value: 274
     rounded: true
+    survivors: >-
+      coefficient @ given.v (11200 -> 11201): weak by the text. mf/me = exp((v + 60 g)/v') is printed as 274, an
+      integer rounded to units (it is 274.06), so it holds to +-0.5; the ratio moves by (mf/me)/v' = 0.13 per m/s of
+      v, so v = 11201 m/s gives 274.19, and any v within about 3 m/s of 11,200 rounds to 274 as well. 11,200 is
+      printed to three significant figures; a slip in its last significant figure (11,100 or 11,300 m/s: 261.3 or
+      287.4) is caught.
   - id: feet-to-km
     kind: value
     text: "6800 ft/s ... 2.07 km/s which is a more accurate approximation"

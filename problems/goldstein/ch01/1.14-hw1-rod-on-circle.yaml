@@ -40,6 +40,13 @@ claims:
       - "m*dot(Dt(R), Dt(R))/2 + m*dot(Dt(-R), Dt(-R))/2"
       - "M*v2/2"
       - "m*v2"
+    survivors: >-
+      drop-factor @ given.R (sin theta dropped from the x component of R): weak by the text. At this line the text
+      asserts only T2 = (1/2) M v^2 = m v^2, v the speed of either mass about the centre; the claim checks that the
+      two masses at +R and -R have kinetic energies adding up to (1/2)(2m)|R'|^2, which holds for every R(theta, phi),
+      since |d(-R)/dt| = |dR/dt|. The mutated R is still a position, so the mutant is another true instance. What v^2
+      is for the printed R comes later in the text and is checked from the positions in v-squared, kinetic-energy and
+      kinetic-energy-first-principles, where a slip in R is caught.
   - id: x-at-theta-90-phi-0
     kind: identity
     text: "If theta = 90 deg and phi = 0 deg then x = l/2, so x = (l/2) sin(theta) cos(phi)"

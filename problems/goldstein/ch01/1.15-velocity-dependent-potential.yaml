@@ -10,6 +10,7 @@ symbols:
   r: {positive: true, range: [0.5, 3], dimension: L}
   theta: {real: true, range: [0.2, 2.9], dimension: 1}
   V: {function: [r], dimension: "M*L**2/T**2"}
+  s: {real: true, dimension: L}   # the bound variable of subs(diff(V(s), s), s, ...), V' at a point
   x: {real: true, dimension: L}
   y: {real: true, dimension: L}
   z: {real: true, dimension: L}
@@ -28,26 +29,30 @@ claims:
       Qx = d/dt (m sy z - m sz y) - d/dx [V(sqrt(x^2+y^2+z^2)) + m sx (y vz - z vy) + m sy (z vx - x vz) + m sz (x vy - vx y)]
       = m (sy vz - sz vy) - [V'(r) x/r - m sy vz + m sz vy] = 2 m (sy vz - sz vy) - V' x/r
     note: >-
-      Q_j = d/dt dU/dq_j' - dU/dq_j, i.e. EL(U, q_j). The OCR shows V'(sqrt(x^2+y^2+z^2)) (x^2+y^2+z^2)^(-1/2) x;
-      V'(r) x/r is written here as dV(r)/dx, the same quantity, because the vocabulary has no way to write V'
-      evaluated at r = sqrt(x^2+y^2+z^2).
+      Q_j = d/dt dU/dq_j' - dU/dq_j, i.e. EL(U, q_j). The OCR shows V'(sqrt(x^2+y^2+z^2)) (x^2+y^2+z^2)^(-1/2) x,
+      written as printed: V' at sqrt(x^2+y^2+z^2) is subs(diff(V(s), s), s, sqrt(x**2 + y**2 + z**2)), so the
+      chain rule dV/dx = V'(r) x/r is checked, not assumed; the last line's V' x/r has r = rho.
     given:
       rho: "sqrt(x**2 + y**2 + z**2)"
       U: "V(rho) + m*sx*(y*z_dot - z*y_dot) + m*sy*(z*x_dot - x*z_dot) + m*sz*(x*y_dot - x_dot*y)"
     steps:
       - "EL(U, x)"
       - "Dt(m*sy*z - m*sz*y) - diff(U, x)"
-      - "m*(sy*z_dot - sz*y_dot) - (diff(V(rho), x) - m*sy*z_dot + m*sz*y_dot)"
-      - "2*m*(sy*z_dot - sz*y_dot) - diff(V(rho), x)"
+      - "m*(sy*z_dot - sz*y_dot) - (subs(diff(V(s), s), s, sqrt(x**2 + y**2 + z**2))*(x**2 + y**2 + z**2)**(-1/2)*x - m*sy*z_dot + m*sz*y_dot)"
+      - "2*m*(sy*z_dot - sz*y_dot) - subs(diff(V(s), s), s, rho)*x/rho"
   - id: qy-qz
     kind: identity
     text: "Qy = 2 m (sz vx - sx vz) - V' y/r, Qz = 2 m (sx vy - sy vx) - V' z/r"
-    note: "V' y/r and V' z/r written as dV(r)/dy and dV(r)/dz (see qx)."
+    note: >-
+      V' y/r and V' z/r as printed, V' at r = sqrt(x^2+y^2+z^2) written subs(diff(V(s), s), s, ...) (see qx), r written
+      out on the right rather than taken from rho, so that the chain rule through U's V(rho) is checked.
     given:
       rho: "sqrt(x**2 + y**2 + z**2)"
       U: "V(rho) + m*sx*(y*z_dot - z*y_dot) + m*sy*(z*x_dot - x*z_dot) + m*sz*(x*y_dot - x_dot*y)"
     lhs: ["EL(U, y)", "EL(U, z)"]
-    rhs: ["2*m*(sz*x_dot - sx*z_dot) - diff(V(rho), y)", "2*m*(sx*y_dot - sy*x_dot) - diff(V(rho), z)"]
+    rhs:
+      - "2*m*(sz*x_dot - sx*z_dot) - subs(diff(V(s), s), s, sqrt(x**2 + y**2 + z**2))*y/sqrt(x**2 + y**2 + z**2)"
+      - "2*m*(sx*y_dot - sy*x_dot) - subs(diff(V(s), s), s, sqrt(x**2 + y**2 + z**2))*z/sqrt(x**2 + y**2 + z**2)"
   - id: force-vector
     kind: identity
     text: "the generalized force is F = 2 m (sigma x v) - V' r/r"

@@ -17,6 +17,11 @@ claims:
     expr: "sqrt(pe**2 + pn**2)"
     value: 2
     rounded: true
+    survivors: >-
+      drop-term @ expr (the neutrino's pn^2 dropped: sqrt(pe^2) = 1.73): weak by the text. The text gives the recoil
+      momentum as 2 MeV/c, an integer rounded to units (sqrt(1.73^2 + 1.00^2) = 1.998), so it holds to +-0.5, and
+      1.73, the electron's momentum alone, rounds to 2 as well; no transcription of the printed '2' can tell them
+      apart. That both momenta enter is checked by the printed angle tan^-1(1.73/1) = 60 degrees (claim angle).
   - id: angle
     kind: value
     text: "theta = tan^-1 (1.73/1) = 60 (degrees) from the x axis"

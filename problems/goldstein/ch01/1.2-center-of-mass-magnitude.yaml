@@ -55,6 +55,11 @@ claims:
       r2: "[x2, y2, z2]"
     lhs: "dot(r1 - r2, r1 - r2)"
     rhs: "dot(r1, r1) - 2*dot(r1, r2) + dot(r2, r2)"
+    survivors: >-
+      sign @ given.r2 (r2 -> -r2) and swap-symbol y2 -> y1 @ given.r2: weak by the text. r_ij^2 = r_i^2 - 2 r_i . r_j
+      + r_j^2 holds for every pair of vectors, as the text asserts for any two particles; -r2 and (x2, y1, z2) are
+      still vectors, so each mutant is another true instance. The claim checks the expansion for independent symbolic
+      components: no slip in the components of r1 or r2 can make it fail, only a slip in the expansion (lhs, rhs).
   - id: dot-product-solved
     kind: identity
     text: "Plug in for r_i . r_j: r_i . r_j = (1/2)(r_i^2 + r_j^2 - r_ij^2)"
@@ -63,3 +68,7 @@ claims:
       r2: "[x2, y2, z2]"
     lhs: "dot(r1, r2)"
     rhs: "(dot(r1, r1) + dot(r2, r2) - dot(r1 - r2, r1 - r2))/2"
+    survivors: >-
+      swap-symbol z2 -> z1 @ given.r2: weak by the text. r_i . r_j = (r_i^2 + r_j^2 - r_ij^2)/2 holds for every pair
+      of vectors, as the text asserts for any two particles; (x2, y2, z1) is still a vector, so the mutant is another
+      true instance. No slip in the components of r1 or r2 can make it fail, only a slip in the two sides.

@@ -102,6 +102,10 @@ claims:
     equations:
       r: "m2*g - m1*r*theta_dot**2 + (m2 + m1)*r_ddot = 0"
       theta: "m1*r*(r*theta_ddot + 2*theta_dot*r_dot) = 0"
+    survivors: >-
+      sign @ lagrangian (m2 g (R - r) -> m2 g (-R - r)): equivalent. R, the length of the string, is a constant, so
+      the slip only adds the constant -2 m2 g R to L, which no Euler-Lagrange equation sees: the two printed equations
+      are exactly those of the mutant. The quick check compares the Lagrangians, not their equations, and misses it.
   - id: angular-momentum
     kind: identity
     text: "m1 r^2 theta' is constant, because d/dt(m1 r^2 theta') = 0. It is angular momentum."

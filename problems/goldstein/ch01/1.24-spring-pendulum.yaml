@@ -103,6 +103,11 @@ claims:
     given: {xs: "A*cos(sqrt(k/m)*t + ph)"}
     lhs: "diff(xs, t, 2)"
     rhs: "-k/m*xs"
+    survivors: >-
+      sin-cos @ given.xs (A cos(sqrt(k/m) t + phi) -> A sin(sqrt(k/m) t + phi)): equivalent. A sin(w t + phi) = A
+      cos(w t + phi - pi/2) is the printed solution with another phase, and the phase phi is arbitrary in the text and
+      in the claim: every such function solves x'' = -(k/m) x. No check of the equation can tell cos from sin here;
+      only initial conditions, which the text does not give, would fix the phase.
   - id: solution-theta
     kind: identity
     text: "theta = B cos(sqrt(k g/(k La + m g)) t + phi')"

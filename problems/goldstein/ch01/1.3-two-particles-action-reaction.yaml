@@ -48,6 +48,11 @@ claims:
       F12: "m2*Dt(Dt(r2)) - F2e"
     lhs: "F12 + F21"
     rhs: "M*Dt(Dt(R)) - (F1e + F2e)"
+    survivors: >-
+      swap-symbol z2 -> z1 @ given.r2: weak by the text. With F21 and F12 defined by the individual equations of
+      motion, F12 + F21 = M R'' - F(e) holds identically for any two trajectories r1(t), r2(t), as the text argues for
+      any two particles; (x2, y2, z1) is still a trajectory (the second particle at the first one's height), so the
+      mutant is another true instance. No slip in a component of a position can make the identity fail.
   - id: momentum-sum
     kind: identity
     text: "p1' + p2' = M R'': the total momentum changes as the centre of mass accelerates"
@@ -78,6 +83,11 @@ claims:
       Ne: "cross(r1, F1e) + cross(r2, F2e)"
     lhs: "Dt(L) - Ne"
     rhs: "cross(r1, F21) + cross(r2, F12)"
+    survivors: >-
+      swap-symbol y2 -> y1 @ given.r2: weak by the text. With F21 and F12 defined by the individual equations of
+      motion, dL/dt - N(e) = r1 x F21 + r2 x F12 holds identically for any two trajectories, which is what the text
+      uses; (x2, y1, z2) is still a trajectory, so the mutant is another true instance. No slip in a component of a
+      position can make the identity fail.
   - id: internal-torque
     kind: derivation
     text: "For two particles, the internal torque contribution is r1 x F21 + r2 x F12 = r1 x F21 + r2 x (-F21) = (r1 - r2) x F21 = r12 x F21 = 0"
@@ -91,6 +101,11 @@ claims:
       - "cross(r1, F21) + cross(r2, F12)"
       - "cross(r1, F21) + cross(r2, -F21)"
       - "cross(r1 - r2, F21)"
+    survivors: >-
+      swap-symbol x2 -> x1 @ given.r2: weak by the text. r1 x F21 + r2 x (-F21) = (r1 - r2) x F21 is the
+      distributivity of the cross product, true for every r1, r2 and F21, as the text asserts for any two particles;
+      (x1, y2, z2) is still a vector, so the mutant is another true instance. Only a slip in the steps themselves (a
+      sign of F12, the order of a cross product) can make the derivation fail.
   - id: strong-law-torque
     kind: identity
     text: "r12 x F21 = 0 when r12 and F21 both lie on the line joining the two particles"
@@ -111,6 +126,10 @@ claims:
     lhs: "dot(cross(A, B), cross(A, B))"
     rhs: "dot(A, A)*dot(B, B)*(1 - costheta**2)"
     where: ["dot(A, A) > 0", "dot(B, B) > 0"]
+    survivors: >-
+      swap-symbol b3 -> b2 @ given.B: weak by the text. |A x B|^2 = A^2 B^2 (1 - cos^2 theta) with cos theta = A .
+      B/(A B) is Lagrange's identity, true for every pair of nonzero vectors, as the text asserts; B = (b1, b2, b2) is
+      still such a vector, so the mutant is another true instance.
 unchecked:
   - text: "if the particles satisfy the strong law of action and reaction then they will automatically satisfy the weak law"
     reason: a logical remark on the definitions of the two laws

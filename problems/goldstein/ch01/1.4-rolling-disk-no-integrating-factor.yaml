@@ -20,6 +20,12 @@ claims:
       dx - a sin(theta) dphi in the variables x, phi, theta, on its own.
     integrable: false
     pfaffian: {x: 1, phi: "-a*sin(theta)", theta: 0}
+    survivors: >-
+      sign @ pfaffian.phi (dx - a sin theta dphi -> dx + a sin theta dphi): weak by the text. The text asserts only
+      that no integrating factor exists, and for a form dx + c(theta) dphi the Frobenius test is w ^ dw = c'(theta) dx
+      ^ dtheta ^ dphi, nonzero for every non-constant c: the mutant, with c' = a cos theta, is as nonholonomic as the
+      printed form. 'Not integrable' cannot tell the two apart; the coefficient is the problem's given rolling
+      condition, not a result of the text.
   - id: second-equation-nonholonomic
     kind: holonomic
     text: "no such integrating factor can be found for the equation of constraint dy + a cos(theta) dphi = 0"
@@ -33,6 +39,11 @@ claims:
     pfaffian:
       - {x: 1, phi: "-a*sin(theta)", theta: 0}
       - {y: 1, phi: "a*cos(theta)", theta: 0}
+    survivors: >-
+      sin-cos @ pfaffian.1.phi (-a sin theta -> -a cos theta): weak by the text. For the pair dx + c1(theta) dphi, dy
+      + c2(theta) dphi, dw1 ^ w1 ^ w2 = c1'(theta) dtheta ^ dphi ^ dx ^ dy, nonzero whenever c1 is not constant: with
+      -a cos theta for -a sin theta the system is still not integrable, which is all the text asserts. The
+      coefficients are the problem's given rolling conditions, not results of the text.
   - id: first-third-condition
     kind: identity
     text: >-

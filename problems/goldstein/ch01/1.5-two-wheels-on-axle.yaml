@@ -87,6 +87,12 @@ claims:
     kind: holonomic
     text: "dtheta = -(a/b)(dphi - dphi'): one holonomic equation of constraint"
     pfaffian: {theta: b, phi: a, phip: "-a"}
+    survivors: >-
+      swap-symbol b -> a @ pfaffian.theta, sign @ pfaffian.theta (b -> -b) and swap-symbol a -> b @ pfaffian.phi: weak
+      by the text. b dtheta + a dphi - a dphi' has constant coefficients, so it is exact (the differential of b theta
+      + a phi - a phi'), and so is every form with constant coefficients: each mutant is holonomic too, and
+      'holonomic' is all this claim asserts. The coefficients themselves are checked in difference-1-2 ((1) - (2) =
+      sin theta [b dtheta + a (dphi - dphi')]) and in holonomic-integral (theta = C - (a/b)(phi - phi')).
   - id: holonomic-integral
     kind: identity
     text: "theta = -(a/b)(phi - phi') + C integrates dtheta = -(a/b)(dphi - dphi'); the problem states it as theta = C - (a/b)(phi - phi')"
@@ -134,11 +140,24 @@ claims:
     text: "cos(theta) dx + sin(theta) dy = 0 is a nonholonomic equation of constraint"
     integrable: false
     pfaffian: {x: "cos(theta)", y: "sin(theta)", theta: 0}
+    survivors: >-
+      sign @ pfaffian.y (sin theta -> sin(-theta)) and swap-symbol theta -> phip @ pfaffian.x (cos theta -> cos phi'):
+      weak by the text. For cos theta dx + sin theta dy the Frobenius test w ^ dw is dx ^ dtheta ^ dy; with -sin theta
+      it is -dx ^ dtheta ^ dy, and with cos phi' for cos theta it is cos phi' cos theta dx ^ dtheta ^ dy - sin theta
+      sin phi' dx ^ dy ^ dphi', both nonzero, so both mutants are nonholonomic, which is all the text asserts here.
+      The coefficients are derived and checked in first-nonholonomic-equation.
   - id: second-constraint-nonholonomic
     kind: holonomic
     text: "sin(theta) dx - cos(theta) dy = (1/2) a (dphi + dphi') is a nonholonomic equation of constraint"
     integrable: false
     pfaffian: {x: "sin(theta)", y: "-cos(theta)", phi: "-a/2", phip: "-a/2", theta: 0}
+    survivors: >-
+      drop-factor @ pfaffian.phip (-a/2 -> -a), swap-symbol a -> b @ pfaffian.phip and sin-cos @ pfaffian.y (-cos
+      theta -> -sin theta): weak by the text. For sin theta dx - cos theta dy + p dphi + q dphi' with constant p, q,
+      the dx ^ dtheta ^ dy part of w ^ dw is (sin^2 + cos^2) = 1 whatever p and q are, so no slip in the dphi, dphi'
+      coefficients can make the form integrable; with -sin theta for -cos theta the terms dphi ^ dtheta ^ dx and dphi
+      ^ dtheta ^ dy remain (cos theta times -a/2), so that mutant is nonholonomic too. 'Nonholonomic' is all the text
+      asserts here; the coefficients are derived and checked in second-nonholonomic-equation.
   - id: constraints-nonholonomic-together
     kind: holonomic
     text: "there are two nonholonomic equations of constraint (with the holonomic one, the system is not integrable)"
@@ -148,6 +167,12 @@ claims:
       - {x: "cos(theta)", y: "sin(theta)", theta: 0}
       - {x: "sin(theta)", y: "-cos(theta)", phi: "-a/2", phip: "-a/2", theta: 0}
       - {theta: b, phi: a, phip: "-a"}
+    survivors: >-
+      sin-cos @ pfaffian.1.y (cos theta dx + sin theta dy -> cos theta dx + cos theta dy): weak by the text. Three
+      forms in five variables are non-integrable for almost any coefficients that depend on theta, and the mutated set
+      fails the Frobenius test too (the harness finds dw_a ^ w_1 ^ w_2 ^ w_3 nonzero); 'not integrable' is all the
+      text asserts. Each form's coefficients are checked where the text derives them (first-nonholonomic-equation,
+      second-nonholonomic-equation, difference-1-2).
 unchecked:
   - text: "It is negative because I decided to have axis in the first quadrent heading south-east. I also have the primed wheel south-west of the non-primed wheel."
     reason: description of a figure that is not printed; the resulting sign convention is checked in rolling-velocity-model

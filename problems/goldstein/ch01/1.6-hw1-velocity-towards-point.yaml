@@ -18,10 +18,11 @@ claims:
     note: >-
       Checked as the statement that the directions are the same: vy/vx - Vy/Vx is, up to the factor
       -1/(vx Vx), the z component of v x V, which vanishes exactly when the velocity lies along the vector V that
-      joins the point (f(t), 0) to the particle.
+      joins the point (f(t), 0) to the particle. V is taken from the positions, the particle's (x, y) minus the
+      point's (f(t), 0), so the printed components Vx = x(t) - f(t), Vy = y(t) are checked too.
     given: {Vx: "x - f", Vy: y}
     lhs: "vy/vx - Vy/Vx"
-    rhs: "-dot(cross([vx, vy, 0], [Vx, Vy, 0]), [0, 0, 1])/(vx*Vx)"
+    rhs: "-dot(cross([vx, vy, 0], [x, y, 0] - [f, 0, 0]), [0, 0, 1])/(vx*Vx)"
     where: ["vx != 0", "x - f != 0"]
   - id: separated-form
     kind: identity
@@ -59,6 +60,12 @@ claims:
     note: "The Pfaffian form y dx + (f(t) - x) dy + 0 dt in the variables x, y, t (t joins because f depends on it)."
     integrable: false
     pfaffian: {x: y, y: "f - x"}
+    survivors: >-
+      swap-symbol x -> y @ pfaffian.y (f - x -> f - y) and sign @ pfaffian.y (f - x -> f + x): weak by the text. For y
+      dx + g(x, y, t) dy the Frobenius test is w ^ dw = y (dg/dt) dx ^ dt ^ dy, and dg/dt = f'(t) for the printed g =
+      f - x and for both mutants: a slip in the x or y part of the dy coefficient cannot change it. The form is
+      nonholonomic because f depends on t, which is the text's own argument ('with f(t) being arbitrary'); the
+      coefficients are checked against the geometry in pfaffian-form.
 unchecked:
   - text: "The abscissa is the x-axis distance from the origin to the point on the x-axis that the velocity vector is aimed at. It has the distance f(t)."
     reason: definition in prose

@@ -47,12 +47,24 @@ claims:
     integrable: false
     pfaffian: {x: "-1/(x - f)", y: "1/y"}
     where: ["x - f != 0", "y != 0"]
+    survivors: >-
+      sign @ pfaffian.x (-1/(x - f) -> -1/(-x - f)), swap-symbol y -> x @ pfaffian.y (1/y -> 1/x) and coefficient @
+      pfaffian.y (1/y -> 2/y): weak by the text. For A(x, t) dx + B(x, y) dy the Frobenius test is w ^ dw = B (dA/dt)
+      dy ^ dt ^ dx, nonzero as long as the dx coefficient depends on t through f and B is not zero: each mutant keeps
+      f in A and a nonzero B, so it is nonholonomic as well, which is all the text asserts ('this cannot be integrated
+      with f(t) being arbitrary'). The separated form itself is checked in separated.
   - id: nonholonomic
     kind: holonomic
     text: "y dx + (f(t) - x) dy = 0. There can be no integrating factor for this equation."
     note: "The Pfaffian form y dx + (f(t) - x) dy in the variables x, y, t (t joins because f depends on it)."
     integrable: false
     pfaffian: {x: y, y: "f - x"}
+    survivors: >-
+      swap-symbol x -> y @ pfaffian.y (f - x -> f - y), drop-term @ pfaffian.y (f - x -> f) and sign @ pfaffian.y (f -
+      x -> f + x): weak by the text. For y dx + g(x, y, t) dy the Frobenius test is w ^ dw = y (dg/dt) dx ^ dt ^ dy,
+      and dg/dt = f'(t) for the printed g = f - x and for all three mutants: a slip in the x or y part of the dy
+      coefficient cannot change it. The form is nonholonomic because f depends on t, which is the text's own argument;
+      the coefficients are checked against the geometry in pfaffian-form.
 unchecked:
   - text: "The abscissa is the x-axis distance from the origin to the point on the x-axis that the velocity vector is aimed at. It has the distance f(t)."
     reason: definition in prose

@@ -34,6 +34,11 @@ claims:
       K: "G0*P0 + G1*P1*q_dot + G2*P2*q_dot**2 + G3*P3*q_dot**3"
     lhs: "Dt(diff(K, q_dot)) - diff(K, q)"
     rhs: "diff(Dt(K), q_dot) - 2*diff(K, q)"
+    survivors: >-
+      sign @ given.K (the G1 P1 q. term negated): weak by the text. The text asserts this for every kinetic energy
+      T(q, q., t); K = sum_k G_k(q) P_k(t) q.^k only stands for such a T (see the note of nielsen-equals-lagrange),
+      and the mutated K is still a smooth function of (q, q., t), so the mutant is another true instance of the same
+      identity. No slip in the stand-in can make it fail; only a slip in the derivatives written in the claim can.
   - id: nielsen-equals-lagrange-generic-t
     kind: identity
     text: "Lagrangian form = Nielsen's form: d/dt(dT/dq.) - dT/dq = dT./dq. - 2 dT/dq, for T = T(q, q., t)"
@@ -76,6 +81,12 @@ claims:
       - "diff(diff(K, t) + diff(K, q)*q_dot + diff(K, q_dot)*q_ddot, q_dot)"
       - "diff(diff(K, t), q_dot) + diff(diff(K, q), q_dot)*q_dot + diff(K, q)*diff(q_dot, q_dot) + diff(diff(K, q_dot), q_dot)*q_ddot"
       - "diff(diff(K, q_dot), t) + diff(diff(K, q_dot), q)*q_dot + diff(K, q) + diff(diff(K, q_dot), q_dot)*q_ddot"
+    survivors: >-
+      drop-term @ given.K (the G3 P3 q.^3 term dropped) and drop-factor @ given.K (P0 dropped from G0 P0): weak by the
+      text. The text asserts this for every kinetic energy T(q, q., t); K = sum_k G_k(q) P_k(t) q.^k only stands for
+      such a T (see the note of nielsen-equals-lagrange), and the mutated K is still a smooth function of (q, q., t),
+      so the mutant is another true instance of the same identity. No slip in the stand-in can make it fail; only a
+      slip in the derivatives written in the claim can.
   - id: plugged-into-5
     kind: derivation
     text: >-
@@ -90,6 +101,12 @@ claims:
       - "Dt(diff(K, q_dot)) + diff(K, q)"
       - "diff(diff(K, q_dot), t) + diff(diff(K, q_dot), q)*q_dot + diff(K, q) + diff(diff(K, q_dot), q_dot)*q_ddot"
       - "diff(K, q) + (diff(diff(K, q_dot), t) + diff(diff(K, q_dot), q)*q_dot + diff(diff(K, q_dot), q_dot)*q_ddot)"
+    survivors: >-
+      drop-factor @ given.K (P0 dropped from G0 P0) and sign @ given.K (the G2 P2 q.^2 term negated): weak by the
+      text. The text asserts this for every kinetic energy T(q, q., t); K = sum_k G_k(q) P_k(t) q.^k only stands for
+      such a T (see the note of nielsen-equals-lagrange), and the mutated K is still a smooth function of (q, q., t),
+      so the mutant is another true instance of the same identity. No slip in the stand-in can make it fail; only a
+      slip in the derivatives written in the claim can.
   - id: total-derivative-of-momentum
     kind: identity
     text: "Notice that this is indeed true: d/dt(dT/dq.) = d/dt(dT/dq.) + d/dq(dT/dq.) q. + d/dq.(dT/dq.) q.. because T = T(q, q., t)"
@@ -98,6 +115,12 @@ claims:
       K: "G0*P0 + G1*P1*q_dot + G2*P2*q_dot**2 + G3*P3*q_dot**3"
     lhs: "Dt(diff(K, q_dot))"
     rhs: "diff(diff(K, q_dot), t) + diff(diff(K, q_dot), q)*q_dot + diff(diff(K, q_dot), q_dot)*q_ddot"
+    survivors: >-
+      drop-term @ given.K (the G1 P1 q. term dropped): weak by the text. The text asserts this for every kinetic
+      energy T(q, q., t); K = sum_k G_k(q) P_k(t) q.^k only stands for such a T (see the note of
+      nielsen-equals-lagrange), and the mutated K is still a smooth function of (q, q., t), so the mutant is another
+      true instance of the same identity. No slip in the stand-in can make it fail; only a slip in the derivatives
+      written in the claim can.
   - id: nielsen-equation-of-motion
     kind: identity
     text: "dT./dq. - 2 dT/dq = Q is the Lagrange equation d/dt(dT/dq.) - dT/dq = Q"

@@ -20,6 +20,12 @@ claims:
       Page estimated: the problem follows the "Page 49" marker and precedes "Page 51"; no page-50 marker.
     lagrangian: "L + Dt(F)"
     equations: ["EL(L, q1) = 0", "EL(L, q2) = 0"]
+    survivors: >-
+      drop-term @ lagrangian (L' = L) and sign @ lagrangian (L' = L + d(-F)/dt): equivalent. Both mutants are L plus
+      the total time derivative of a function of (q1, q2, t), 0 and -F, and the claim is precisely that such a term
+      changes no Euler-Lagrange equation: their equations are EL(L, q_k) = 0, as the claim's. F is generic, so -F is
+      the same claim with F renamed, and L' = L is its case F = 0; the equations of motion cannot see a total
+      derivative in L any more than a constant.
   - id: direct-substitution
     kind: derivation
     text: >-

@@ -48,6 +48,12 @@ claims:
       - "Dt(diff(L + Dt(F), q1_dot)) - diff(L + Dt(F), q1)"
       - "Dt(diff(L, q1_dot) + diff(Dt(F), q1_dot)) - diff(L, q1) - diff(Dt(F), q1)"
       - "Dt(diff(L, q1_dot)) - diff(L, q1) + Dt(diff(Dt(F), q1_dot)) - diff(Dt(F), q1)"
+    survivors: >-
+      drop-factor @ given.L (P2 dropped from G2 P2 q2.^2) and sign @ given.L (the G3 P3 q1. q2. term negated): weak by
+      the text. Each step is the linearity of d/dq1., d/dq1 and d/dt applied to L + dF/dt, true for any L, which the
+      text leaves arbitrary; the stand-in L of the file is only a representative, and each mutant is another smooth
+      function of (q, q., t), so another true instance. Only a slip in the steps themselves can make the derivation
+      fail.
   - id: f-terms-vanish
     kind: identity
     text: "Now to show the terms with F vanish: d/dt d/dq. dF/dt - d/dq dF/dt = 0, i.e. d/dt dF./dq. = dF./dq"

@@ -20,6 +20,11 @@ claims:
       - "Dt(m*v)"
       - "m*Dt(v)"
       - "m*Dt(Dt(r))"
+    survivors: >-
+      swap-symbol z -> y @ given.r (r = (x, y, y)): weak by the text. d/dt(m v) = m dv/dt = m d^2r/dt^2 with v = dr/dt
+      holds for any path r(t) when m is constant, as the text asserts; (x, y, y) is still a path, so the mutant is
+      another true instance. Only a slip in the steps (a missing derivative, m under d/dt treated as varying) can be
+      caught.
   - id: torque-is-rate-of-angular-momentum
     kind: identity
     text: "Torque is the time derivative of angular momentum: T = r x F = dL/dt, with L = r x p"
@@ -30,6 +35,11 @@ claims:
       F: "Dt(p)"
     lhs: "Dt(cross(r, p))"
     rhs: "cross(r, F)"
+    survivors: >-
+      swap-symbol m -> z @ given.p (p = z r') and drop-factor @ given.p (p = r'): weak by the text. d/dt(r x p) = r x
+      dp/dt + r' x p, and r' x p = 0 for any p along r', whatever its scalar factor; with F = dp/dt, as the text has
+      it, r x F = dL/dt holds for p = c r' with any c, even a varying one such as z. The text's statement does not
+      depend on the mass, so no slip in the factor of p can be caught; a p that is not along r' would be.
   - id: work-kinetic-energy
     kind: derivation
     text: "W12 = m int dv/dt . v dt = m int v . dv/dt dt = m int v . dv; W12 = (m/2)(v2^2 - v1^2) = T2 - T1, T = m v^2/2"
@@ -42,6 +52,10 @@ claims:
       - "m*dot(Dt(v), v)"
       - "m*dot(v, Dt(v))"
       - "Dt(m*dot(v, v)/2)"
+    survivors: >-
+      swap-symbol z_dot -> x_dot @ given.v (v = (x., y., x.)): weak by the text. m dv/dt . v = m v . dv/dt = d/dt(m
+      v^2/2) holds for any velocity v(t) with m constant, as the text asserts; (x., y., x.) is still a velocity, so
+      the mutant is another true instance.
   - id: work-is-potential-drop
     kind: identity
     text: "Potential energy: F = -grad V(r). Work is now V1 - V2. The change is -V."

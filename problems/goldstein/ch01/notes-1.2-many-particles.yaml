@@ -40,6 +40,10 @@ claims:
       R: "(m1*r1 + m2*r2)/M"
     lhs: "m1*Dt(r1) + m2*Dt(r2)"
     rhs: "M*Dt(R)"
+    survivors: >-
+      swap-symbol y1 -> y2 @ given.r1: weak by the text. P = sum m_i r_i' = M R' with R = sum m_i r_i/M holds for any
+      positions (it is the definition of R, differentiated); (x1, y2, z1) is still a position, so the mutant is
+      another true instance. No slip in a component of a position can make it fail.
   - id: center-of-mass-motion
     kind: identity
     text: >-
@@ -80,6 +84,11 @@ claims:
       Ne: "cross(r1, F1e) + cross(r2, F2e)"
     lhs: "Dt(L) - Ne"
     rhs: "cross(r1, m1*Dt(Dt(r1)) - F1e - F21) + cross(r2, m2*Dt(Dt(r2)) - F2e - F12)"
+    survivors: >-
+      sign @ given.r1 (r1 -> -r1): weak by the text. With F21 = lam (r1 - r2) along the line joining the particles,
+      dL/dt - N(e) = sum r_i x (m_i r_i'' - F_i(e) - F_ji) holds for any two positions, because r1 x F21 + r2 x F12 =
+      (r1 - r2) x F21 = 0. F21 is built from the given r1, so with -r1 it is lam (-r1 - r2), along the new line
+      joining the particles, and the mutant is another true instance of the strong law.
   - id: angular-momentum-weak-law-only
     kind: identity
     text: "Angular Momentum Conservation requires strong law of action and reaction (the weak law alone leaves an internal torque)"
@@ -124,6 +133,10 @@ claims:
       c: "[c1, c2, c3]"
     lhs: "cross(r1 - c, m1*Dt(r1)) + cross(r2 - c, m2*Dt(r2))"
     rhs: "cross(r1, m1*Dt(r1)) + cross(r2, m2*Dt(r2)) - cross(c, M*Dt(R))"
+    survivors: >-
+      swap-symbol z2 -> z1 @ given.r2: weak by the text. sum (r_i - c) x p_i = L - c x M R' holds for any positions
+      and any point c; (x2, y2, z1) is still a position, so the mutant is another true instance. No slip in a
+      component of a position can make it fail.
   - id: kinetic-energy-decomposition
     kind: identity
     text: "Total kinetic energy: T = (1/2) sum_i m_i v_i^2 = (1/2) M v^2 + (1/2) sum_i m_i v'_i^2"
@@ -137,6 +150,10 @@ claims:
       u2: "Dt(r2 - R)"
     lhs: "(m1*dot(Dt(r1), Dt(r1)) + m2*dot(Dt(r2), Dt(r2)))/2"
     rhs: "M*dot(Dt(R), Dt(R))/2 + (m1*dot(u1, u1) + m2*dot(u2, u2))/2"
+    survivors: >-
+      swap-symbol y2 -> y1 @ given.r2: weak by the text. T = (1/2) M v^2 + (1/2) sum m_i v'_i^2 (the kinetic energy
+      about the centre of mass) holds for any positions, as the text asserts for any system; (x2, y1, z2) is still a
+      position, so the mutant is another true instance.
   - id: total-work
     kind: identity
     text: "Total Work: W12 = T2 - T1 where T is the total kinetic energy of the system: T = (1/2) sum_i m_i v_i^2"

@@ -127,6 +127,12 @@ claims:
       delta I is checked pointwise in variation-chain-rule ... delta-i-final. One coordinate, as the text drops the index.
     lagrangian: "L"
     equations: ["Dt(Dt(diff(L, q_ddot))) - Dt(diff(L, q_dot)) + diff(L, q) = 0"]
+    survivors: >-
+      sign @ lagrangian (L -> -L): equivalent. The generalized Euler-Lagrange expression is linear in L, so -L gives
+      the claimed equation times -1 (the harness reports factor 1 for the mutant, factor -1 for the claim, whose
+      equation has the opposite overall sign to the harness's d/dt dL/dq' - dL/dq); an equation = 0 is the same
+      equation times any nonzero constant, and L and -L have the same equations of motion. L is a generic function
+      here, so nothing in the printed equation can tell L from -L.
   - id: dl-dq
     kind: identity
     text: "Applying this result to the Lagrangian, L = -(1/2) m q q'' - (k/2) q^2 yields dL/dq = -(1/2) m q'' - k q"

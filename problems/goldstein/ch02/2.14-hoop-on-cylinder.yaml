@@ -241,6 +241,12 @@ claims:
     corrects: theta-ddot
     lagrangian: "subs(subs(subs(m/2*(rho_dot**2 + rho**2*theta_dot**2 + r**2*phi_dot**2) - m*g*rho*cos(theta), rho_dot, 0), rho, R + r), phi_dot, (R + r)*theta_dot/r)"
     equations: {theta: "theta_ddot = g/(2*(R + r))*sin(theta)"}
+    survivors: >-
+      sign @ lagrangian (the constrained L negated as a whole): equivalent. Negating a Lagrangian negates its Euler-
+      Lagrange expression, and the theta equation is accepted up to a constant factor (1/(2 m (R + r)^2) for the
+      claim, -1/(2 m (R + r)^2) for the mutant): -L and L have the same equation of motion, so the mutant says what
+      the claim says. A slip that changes the relative sign of the terms of L (the potential against the kinetic
+      terms) does change the sign of theta'', which is what theta-ddot's erratum is about.
   - id: trial-solution
     kind: identity
     text: "trying theta'^2 = A + B cos theta; taking the derivative, 2 theta' theta'' = -B sin theta theta'; theta'' = -(B/2) sin theta"

@@ -91,6 +91,11 @@ claims:
     note: "The root of rho = coth rho is 1.19968."
     expr: "nsolve(s == coth(s), s, 1)"
     value: 1.2
+    survivors: >-
+      coefficient @ expr (nsolve guess 1 -> 2): equivalent. The guess is the transcription's, not the text's ("solved
+      numerically"): it only seeds the root search. rho - coth(rho) increases on rho > 0, so rho = coth rho has one
+      positive root (and its mirror -1.19968), and nsolve finds it from 2 as from 1: the mutant computes 1.19967864,
+      the claim's own number, against the printed 1.2.
   - id: beta0-value
     kind: value
     text: "Plugging this in to find beta0, the value is: beta0 ~ 1.51"
@@ -151,6 +156,11 @@ claims:
     note: "The root of k = cosh(k/sqrt(k^2 - 1)) for k > 1 is 1.8102 (= cosh 1.19968)."
     expr: "nsolve(s == cosh(s/sqrt(s**2 - 1)), s, 2)"
     value: 1.81
+    survivors: >-
+      sign @ expr (nsolve guess 2 -> -2): equivalent. The guess only seeds the root search and is not printed. k =
+      cosh(k/sqrt(k^2 - 1)) has one real root: for |k| < 1 the square root sqrt(k^2 - 1) is imaginary, for k < -1 the
+      left side is negative and the cosh positive, and for k > 1 k - cosh(k/sqrt(k^2 - 1)) increases and crosses 0
+      once. nsolve from -2 lands on that root, 1.81017058, the claim's own number.
   - id: alpha0-from-k
     kind: value
     text: "Since alpha0 = 1/sqrt(k^2 - 1) => alpha0 ~ .66"

@@ -38,6 +38,14 @@ claims:
     given: {orbit: "l**2/(m*k*(1 + eps*cos(theta - theta0)))"}
     lhs: "subs(subs(orbit, eps, 1), theta, theta0)"
     rhs: "subs(orbit, eps, 0)/2"
+    survivors: >-
+      swap-symbol k -> m @ given.orbit (l^2/(m m (1 + eps cos(theta - theta0)))): weak by the text. r_p = r_c/2 is a
+      ratio: the parabola's perihelion over the circle's radius is (1 + 0)/(1 + 1) = 1/2 whatever constant multiplies
+      1/(1 + eps cos(theta - theta0)), so a slip in the prefactor l^2/(mk) of the quoted orbit equation (Goldstein
+      3.55, listed unchecked) leaves the printed statement true. The mutant's orbit has the wrong dimension (l^2/m^2
+      is L^4/T^2, not L), but both sides carry it alike, and the dimension check compares terms and sides, so it has
+      nothing to flag. What the claim checks is the eps- and theta-dependence of the orbit (eps = 1 at theta = theta0
+      against eps = 0); the prefactor's algebra is checked in circle-radius and parabola-perihelion.
   - id: circle-speed
     kind: derivation
     text: "The speed of a particle in a circular orbit is v_c^2 = r^2 theta'^2 -> v_c^2 = r^2 (l^2/(m^2 r^4)) -> v_c = l/(mr)"
@@ -76,6 +84,13 @@ claims:
       - "rr**2*theta_dot**2*(sin(theta)**2/(1 + cos(theta))**2 + 1)"
       - "rr**2*theta_dot**2*((2 + 2*cos(theta))/(1 + cos(theta))**2)"
       - "2*rr**2*theta_dot**2/(1 + cos(theta))"
+    survivors: >-
+      exponent 2 -> 3 @ given.rr (l^3/(mk(1 + cos theta))): weak by the text. Every printed step is homogeneous of
+      degree 2 in r (r'^2 + r^2 theta'^2, then r^2 theta'^2 times a function of theta), with r' computed from rr, so
+      the chain holds for r = K/(1 + cos theta) with any constant K: it uses only the parabola's theta-dependence, and
+      a slip in the prefactor l^2/(mk) scales every step by the same K^2. The mutant's r is not a length, but it has
+      the same dimension in every term of every step. The prefactor is used in parabola-speed-r, where 1/(1 + cos
+      theta) = mkr/l^2 ties it to v_p^2 = 2k/(mr).
   - id: parabola-speed-r
     kind: derivation
     text: >-

@@ -227,6 +227,13 @@ claims:
       - "limit(4*pi/(3*C)*sqrt(k/(m*r**3) + 4*C)/(4*pi/(3*C)*sqrt(k/(m*r**3))), C, 0)"
       - "4*pi/(3*C)*sqrt(k/(m*r**3))"
     rhs: ["1", "1", "4*pi/(3*C)*w0"]
+    survivors: >-
+      drop-term @ given.Tosc (2 pi/sqrt(k/(m r^3) + 4C) -> 2 pi/sqrt(k/(m r^3))): weak by the text. The text asserts
+      only the leading order in C, T_prec ~ (4 pi/3C) sqrt(k/(m r^3)). Dropping 4C changes T_osc by a factor 1 + O(C),
+      so the exact (2 pi/Delta theta) T_osc changes by the same relative O(C), and its ratio to (4 pi/3C) sqrt(k/(m
+      r^3)) still tends to 1 as C -> 0: the 1/C comes from 1 - 1/beta ~ 3 C m r^3/(2k), in the unmutated beta. A limit
+      of the ratio cannot see a correction below the order the "~" states, in any transcription. T_osc with its 4C is
+      checked where it is derived, in oscillation-period and radial-angular-velocity.
   - id: precession-from-period
     kind: identity
     text: "f_prec = 3C/(4 pi omega0) -> omega_prec = 3C/(2 omega0), where omega0 = sqrt(k/(m r^3))"

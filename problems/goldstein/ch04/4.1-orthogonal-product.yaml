@@ -49,6 +49,11 @@ claims:
       C: "Matrix([[c11, c12, c13], [c21, c22, c23], [c31, c32, c33]])"
     lhs: "A*(B*C)"
     rhs: "(A*B)*C"
+    survivors: >-
+      swap-symbol c33 -> c12 @ given.C and sign @ given.C (C -> -C): weak by the text. A(BC) = (AB)C holds for every
+      three 3x3 matrices, and the text asserts it for any; C with c12 in the corner, or with every entry negated, is
+      still a 3x3 matrix, so each mutant is another instance of the same theorem. The claim checks the identity entry
+      by entry for independent symbolic entries; no slip in an entry of A, B or C can make it fail.
   - id: associative-rectangular
     kind: identity
     text: "As long as the products are defined, and there are finite dimensions, matrix multiplication is associative: A(BC) = (AB)C"
@@ -59,6 +64,10 @@ claims:
       C: "Matrix([[c11, c12, c13], [c21, c22, c23]])"
     lhs: "A*(B*C)"
     rhs: "(A*B)*C"
+    survivors: >-
+      swap-symbol a13 -> a11 @ given.A: weak by the text. Associativity holds for any A (2x3), B (3x2), C (2x3) whose
+      products are defined, as the text says; A with a11 repeated in place of a13 is still a 2x3 matrix, so the mutant
+      is another true instance. Only a slip in the shapes could break it, and the shapes are not mutated.
   - id: sigma-x-orthogonal
     kind: derivation
     text: "sigma_x~ sigma_x = (0 1; 1 0)(0 1; 1 0) = (1 0; 0 1) = I"
@@ -111,6 +120,10 @@ claims:
       B: "Matrix([[b11, b12, b13], [b21, b22, b23], [b31, b32, b33]])"
     lhs: "transpose(A*B)*(A*B)"
     rhs: "transpose(B)*(transpose(A)*A)*B"
+    survivors: >-
+      swap-symbol a13 -> a32 @ given.A: weak by the text. The regrouping (AB)~(AB) = B~(A~A)B holds for any A and B
+      (the text uses no orthogonality at this point, and the claim checks general 3x3 matrices); A with a32 repeated
+      in place of a13 is still a 3x3 matrix, so the mutant is another true instance.
   - id: product-orthogonal
     kind: derivation
     text: >-
@@ -134,6 +147,12 @@ claims:
       - "transpose(B)*eye(3)*B"
       - "transpose(B)*B"
       - "eye(3)"
+    survivors: >-
+      drop-factor @ given.A (the middle Rx(alpha2) dropped, A = Rz(alpha1) Rz(alpha3)): weak by the text. The text
+      proves (AB)~(AB) = I for any orthogonal A and B; the mutated A is a rotation about z by alpha1 + alpha3, still
+      orthogonal, so every step still holds. The claim checks the chain for general rotations A and B (three Euler
+      angles each); a slip that keeps A orthogonal cannot be caught, while one that does not (transpose(A)*A no longer
+      eye(3)) fails the step to transpose(B)*eye(3)*B.
 unchecked:
   - text: "Orthogonality may be defined by A~A = I"
     reason: a definition; the claims below use it

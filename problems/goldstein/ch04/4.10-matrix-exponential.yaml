@@ -47,6 +47,10 @@ claims:
       - "eye(2) + C + C**2/2 + B + B*C + B**2/2"
       - "eye(2) + (B + C) + (C**2 + 2*B*C + B**2)/2"
       - "eye(2) + (B + C) + (B + C)**2/2"
+    survivors: >-
+      sign @ given.C (C -> -C = (-c -d; -d -c)): equivalent. -C is of the same form (x y; y x) at x = -c, y = -d, with
+      c and d free reals, so the mutant is the claim at other values of its own symbols: B and -C still commute, which
+      is all the regrouping needs.
   - id: kth-order-binomial
     kind: derivation
     text: >-
@@ -76,6 +80,13 @@ claims:
       - "(b + c)**k/factorial(k)"
       - "1/factorial(k)*Sum(factorial(k)/(factorial(k - j)*factorial(j))*b**(k - j)*c**j, (j, 0, k))"
       - "Sum(b**(k - j)*c**j/(factorial(k - j)*factorial(j)), (j, 0, k))"
+    survivors: >-
+      coefficient 2 -> 3 @ given.k and sign @ given.k (k = -2): weak by the text. The printed chain is the binomial
+      theorem at every order k; at k = 3 it is another true instance (the third-order term). k = -2 is no order at
+      all: SymPy's 1/factorial(-2) is 0 (1/Gamma at a pole) and it evaluates the sum over j from 0 to -2 to 0, so
+      every step is 0 and the chain reads 0 = 0 = 0. A slip in the fixed order gives either another instance of the
+      theorem or this degenerate one; what the claim checks is the chain's algebra (the binomial coefficients and the
+      cancelled k!) at the order it fixes.
   - id: kth-order-binomial-k5
     kind: derivation
     text: "(B + C)^k/k! = (1/k!) sum_0^k k!/((k - j)! j!) B^(k-j) C^j = sum_0^k B^(k-j) C^j/((k - j)! j!), at k = 5"
@@ -85,6 +96,12 @@ claims:
       - "(b + c)**k/factorial(k)"
       - "1/factorial(k)*Sum(factorial(k)/(factorial(k - j)*factorial(j))*b**(k - j)*c**j, (j, 0, k))"
       - "Sum(b**(k - j)*c**j/(factorial(k - j)*factorial(j)), (j, 0, k))"
+    survivors: >-
+      sign @ given.k (k = -5) and coefficient 5 -> 6 @ given.k: weak by the text. The printed chain is the binomial
+      theorem at every order k; at k = 6 it is another true instance. At k = -5 SymPy's 1/factorial(-5) is 0 (1/Gamma
+      at a pole) and the sum over j from 0 to -5 evaluates to 0, so every step is 0 and the chain reads 0 = 0 = 0. A
+      slip in the fixed order gives another instance of the theorem or this degenerate one; the claim checks the
+      chain's algebra at the order it fixes.
   - id: kth-order-matrices
     kind: identity
     text: "sum_0^k B^(k-j) C^j/((k - j)! j!) = (B + C)^k/k!, for commuting B and C"
@@ -113,6 +130,12 @@ claims:
       C: "c*K + d*eye(3)"
     lhs: "exp(B)*exp(C)"
     rhs: "exp(B + C)"
+    survivors: >-
+      drop-term @ given.B (B = b eye(3)) and swap-symbol c -> d @ given.C (C = d K + d eye(3)): weak by the text. The
+      text asserts e^B e^C = e^(B+C) for any commuting B and C; any two matrices x K + y eye(3) commute, and a
+      multiple of the identity commutes with everything, so both mutants are still commuting pairs and true instances.
+      The claim checks one commuting family; a slip that keeps the pair commuting cannot be caught by any choice of
+      it.
   - id: inverse-steps
     kind: derivation
     text: >-
@@ -129,6 +152,11 @@ claims:
       - "inv(A)*exp(B)*exp(-B)"
       - "inv(A)*exp(B - B)"
       - "exp(-B)"
+    survivors: >-
+      swap-symbol a -> b @ given.B ((b b; 0 d)) and coefficient 0 -> 1 @ given.B ((a b; 1 d)): weak by the text. Every
+      step holds for any square B (B and -B always commute, so e^B e^-B = e^(B-B) = 1), so each mutated B is another
+      true instance: the first still upper triangular, the second a general 2x2 matrix, the case of inverse, numeric
+      for the reason given there.
   - id: inverse
     kind: identity
     text: "A^-1 = e^-B"
@@ -140,6 +168,10 @@ claims:
       B: "Matrix([[a, b], [c, d]])"
     lhs: "inv(exp(B))"
     rhs: "exp(-B)"
+    survivors: >-
+      swap-symbol c -> b @ given.B ((a b; b d)) and swap-symbol d -> b @ given.B ((a b; c b)): weak by the text. e^-B
+      is the inverse of e^B for every B, as the text asserts; both mutated B are still 2x2 matrices, so both mutants
+      are true instances, numeric for the same reason as the claim (the root of the discriminant in the exponential).
   - id: similarity-series-square
     kind: derivation
     text: "sum_0^inf (1/n!)(CBC^-1)^n = 1 + CBC^-1 + CBC^-1CBC^-1/2 + ...: the middle C^-1C terms cancel out"
@@ -152,6 +184,9 @@ claims:
       - "(C*B*inv(C))**2"
       - "C*B*inv(C)*C*B*inv(C)"
       - "C*B**2*inv(C)"
+    survivors: >-
+      swap-symbol a -> p @ given.B (B = (p b; c d)): weak by the text. (CBC^-1)^2 = CB^2C^-1 holds for every B and
+      every invertible C; B sharing the entry p with C is still a 2x2 matrix, so the mutant is another true instance.
   - id: similarity-series-cube
     kind: derivation
     text: "... + CBC^-1CBC^-1CBC^-1.../n! + ...: how they cancel each out n times, leaving C and C^-1 on the outside of the B's"
@@ -164,6 +199,11 @@ claims:
       - "(C*B*inv(C))**3"
       - "C*B*inv(C)*C*B*inv(C)*C*B*inv(C)"
       - "C*B**3*inv(C)"
+    survivors: >-
+      swap-symbol p -> d @ given.C (C = (d q; r s)) and sign @ given.B (B -> -B): weak by the text. (CBC^-1)^3 =
+      CB^3C^-1 holds for every B and every invertible C; C sharing d with B is still invertible at generic points, and
+      -B is still a 2x2 matrix (both sides are odd in B), so both mutants are true instances of the cancellation the
+      text shows.
   - id: similarity
     kind: identity
     text: "sum_0^inf (1/n!)(CBC^-1)^n = sum_0^inf (1/n!) C B^n C^-1 = C e^B C^-1; A = e^B and we therefore have e^(CBC^-1) = CAC^-1"
@@ -175,6 +215,11 @@ claims:
     where: ["p*s - q*r != 0"]
     lhs: "exp(C*B*inv(C))"
     rhs: "C*A*inv(C)"
+    survivors: >-
+      swap-symbol b -> r @ given.B (B = (a r; b a)): weak by the text. e^(CBC^-1) = C e^B C^-1 holds for every B and
+      every invertible C; the mutated B is no longer of the claim's form (a b; b a) but is still a 2x2 matrix, so the
+      mutant is a true instance (numeric only, since the exponential of that B carries the root of r b, which the
+      backends do not simplify).
   - id: orthogonal-steps
     kind: derivation
     text: >-

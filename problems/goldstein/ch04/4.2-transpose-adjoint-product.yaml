@@ -33,6 +33,10 @@ claims:
       B: "Matrix([[b11, b12, b13], [b21, b22, b23], [b31, b32, b33]])"
     lhs: "transpose(A*B)"
     rhs: "transpose(B)*transpose(A)"
+    survivors: >-
+      swap-symbol b13 -> b32 @ given.B: weak by the text. (AB)~ = B~A~ holds for any A and B, as the text asserts; B
+      with b32 repeated in place of b13 is still a 3x3 matrix, so the mutant is another true instance. No slip in an
+      entry can make the identity fail.
   - id: transpose-product-rectangular
     kind: identity
     text: "(AB)~ = B~A~"
@@ -42,6 +46,10 @@ claims:
       B: "Matrix([[b11, b12], [b21, b22], [b31, b32]])"
     lhs: "transpose(A*B)"
     rhs: "transpose(B)*transpose(A)"
+    survivors: >-
+      sign @ given.A (A -> -A) and swap-symbol b12 -> b21 @ given.B: weak by the text. (AB)~ = B~A~ holds for any A
+      (2x3) and B (3x2); -A and B with b21 repeated are still such matrices (and the identity is linear in A), so both
+      mutants are true instances.
   - id: adjoint-definition
     kind: identity
     text: "As for the complex conjugate, (AB)+ = (AB)~*"
@@ -51,6 +59,10 @@ claims:
       B: "Matrix([[b11, b12, b13], [b21, b22, b23], [b31, b32, b33]])"
     lhs: "transpose(conjugate(A*B))"
     rhs: "conjugate(transpose(A*B))"
+    survivors: >-
+      sign @ given.B (B -> -B) and swap-symbol a13 -> a33 @ given.A: weak by the text. The transpose of the conjugate
+      is the conjugate of the transpose for any matrix, here AB; -B and A with a33 repeated still make a 3x3 product,
+      so both mutants are true instances.
   - id: adjoint-product
     kind: derivation
     text: "From our above answer (AB)~ = B~A~, and so we have (AB)+ = (AB)~* = (B~A~)* = B~*A~* = B+A+"
@@ -66,3 +78,7 @@ claims:
       - "conjugate(transpose(B)*transpose(A))"
       - "conjugate(transpose(B))*conjugate(transpose(A))"
       - "transpose(conjugate(B))*transpose(conjugate(A))"
+    survivors: >-
+      sign @ given.A (A -> -A) and swap-symbol a22 -> a23 @ given.A: weak by the text. (AB)+ = B+A+ and every step of
+      the chain hold for any complex A and B; -A and A with a23 repeated are still 3x3 complex matrices, so both
+      mutants are true instances.

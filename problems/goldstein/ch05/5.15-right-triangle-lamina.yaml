@@ -25,6 +25,11 @@ claims:
       I_xz and I_yz vanish because z = 0 on the lamina. sigma = M/a^2; the triangle is 0 <= y <= a, -(a - y) <= x <= a - y.
     lhs: "-M/a**2*integrate(integrate(x*y, (x, -(a - y), a - y)), (y, 0, a))"
     rhs: "0"
+    survivors: >-
+      exponent 2 -> 3 @ lhs (sigma = M/a^3): equivalent. The claim is that a product of inertia vanishes, and the
+      integral of x y over the triangle is 0 by the symmetry x -> -x, so any nonzero prefactor in place of the density
+      M/a^2 gives the same statement, int x y dA = 0. The density's value is checked where it matters, in the nonzero
+      moments (ix-first-principles, iy-cm, iz-cm-first-principles).
   - id: ix-integral
     kind: derivation
     text: "Ix = int sigma y^2 dx dy = 2 int_0^a int_0^(a-x) (M/A) y^2 dy dx = (2M/a^2) int_0^a (a - x)^3/3 dx"
@@ -99,6 +104,11 @@ claims:
     note: "The x coordinate checked from first principles: (1/M) int sigma x dA = 0 over the triangle (0 <= y <= a, -(a - y) <= x <= a - y)."
     lhs: "1/a**2*integrate(integrate(x, (x, -(a - y), a - y)), (y, 0, a))"
     rhs: "0"
+    survivors: >-
+      exponent 2 -> 1 @ lhs (1/a for 1/a^2) and drop-factor @ lhs (the divisor a^2 dropped): equivalent. The claim is
+      x_cm = 0, and the integral of x over the triangle is 0 by the symmetry x -> -x, so any nonzero prefactor in place
+      of 1/M times sigma = 1/a^2 says the same, int x dA = 0. The normalisation is checked where the moment is not zero,
+      in ycm-first-principles (y_cm = a/3).
   - id: ix-cm
     kind: derivation
     text: "Using the parallel axis theorem, with r0 = a/3: IX = Ix - M r0^2 = (1/6 - 1/9) Ma^2 = (3/18 - 2/18) Ma^2 = Ma^2/18"
@@ -147,6 +157,13 @@ claims:
       and iz-cm-first-principles. The integral is over the triangle (0 <= y <= a, -(a - y) <= x <= a - y).
     lhs: "-M/a**2*integrate(integrate(x*(y - a/3), (x, -(a - y), a - y)), (y, 0, a))"
     rhs: "0"
+    survivors: >-
+      drop-term @ lhs (x y for x (y - a/3), the product of inertia about the origin instead of the centre of mass):
+      weak by what the text asserts. The lamina is symmetric under x -> -x, so int x (y - y0) dA = 0 for every y0
+      (the dropped term is -y0 int x dA = 0): the vanishing of the product of inertia, which is all the text asserts of
+      the principal axes, holds about every point of the y axis and cannot tell the centre of mass from the origin.
+      The mutant is the off-diagonal claim. The shift a/3 itself is checked where it changes a value, in
+      ycm-first-principles, ix-cm-first-principles and iz-cm-first-principles.
 unchecked:
   - text: "Using the moment of inertia formula for a lamina, which is a flat closed surface, (as explained on wolfram research)"
     reason: "a reference to an outside source; the formula is applied (and checked) in the claims above"

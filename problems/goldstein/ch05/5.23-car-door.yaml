@@ -178,6 +178,12 @@ claims:
     expr: "sqrt(4*0.6/(3*0.3))*(1/(4*sqrt(3.14)))*3.63**2"
     value: 3.04
     inputs: ["0.3 m/s^2", "1.2 m"]
+    survivors: >-
+      last-digit @ value (3.04 -> 3.03) and coefficient 3 -> 4 @ expr (sqrt(4(.6)/(4(.3))), 2.629 s): weak by what the
+      text asserts. "~ 3.04 s" is the problem's "approximately", held to its least precise datum, f = 0.3 m/s^2 (one
+      significant figure): +-0.5 s, which covers both 3.03 and 2.63. No reading of "approximately 3.04" with these data
+      can hold the answer to a hundredth. The arithmetic to its printed digits is checked in time-number-corrected
+      (the same expression = 3.036 +- 0.0005, which the coefficient slip misses by 0.4 s) and time-number-printed.
   - id: time-exact
     kind: value
     text: "Show that if f is 0.3 m/s^2 and the door is a uniform rectangle 1.2 m wide, the time will be approximately 3.04 s"

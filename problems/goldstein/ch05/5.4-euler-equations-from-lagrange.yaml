@@ -72,6 +72,12 @@ claims:
     rhs: >-
       Dt(I1*w1*diff(w1, psi_dot) + I2*w2*diff(w2, psi_dot) + I3*w3*diff(w3, psi_dot))
       - (I1*w1*diff(w1, psi) + I2*w2*diff(w2, psi) + I3*w3*diff(w3, psi))
+    survivors: >-
+      sign @ given.w1 (sin(-psi) for sin(psi) in omega1): weak by what the text asserts. The line is the chain rule for
+      T = sum_i I_i omega_i^2/2, d/dt(dT/dpsi') - dT/dpsi = d/dt sum_i I_i omega_i d omega_i/dpsi' - sum_i I_i omega_i
+      d omega_i/dpsi, which holds whatever functions of the angles and their rates the omega_i are, so no slip in a
+      given omega_i can show here. The omega_i are checked from the rotation matrices in omega-components, their
+      partials in partials, and the equation they lead to in euler-psi.
   - id: partials
     kind: identity
     text: >-

@@ -305,6 +305,12 @@ claims:
     rhs: "(I3 - I1)/I1*th2"
     small: ep
     order: 2
+    survivors: >-
+      swap-symbol I1 -> I3 @ lhs (I3 cos theta/(I3 omega3) for I1 cos theta/(I3 omega3)): weak by what the text
+      asserts. The swap multiplies the argument of asin by I3/I1 = 1 + ep c, a relative change of order ep, so the
+      mutant differs from the claim first at ep^3, past the leading order ep^2 that the text's theta' = (I3 - I1)/I1
+      theta'' states. It is the text's own approximation I1/I3 ~ 1: a leading-order relation cannot tell I1 from I3
+      in a ratio it sets to 1. The exact relation, with I1 and I3 apart, is checked in sin-theta-prime-earth.
   - id: separation-formula
     kind: approximation
     text: "theta' = d/R = (I3 - I1)/I1 s/R, where R is the radius of the Earth and s the average distance of separation; d = (I3 - I1)/I1 s"
@@ -332,6 +338,10 @@ claims:
     given: {k: "0.00327", sm: "5"}
     expr: "k*sm*100"
     value: 1.6
+    survivors: >-
+      coefficient 100 -> 99 @ expr (the m -> cm factor): weak by what the text asserts. The text prints d = 1.6 cm, two
+      figures, held to +-0.05 cm; the slip gives 1.619 cm instead of 1.635 cm, a 1% change, which rounds to the same 1.6.
+      No transcription of a two-figure result can see a 1% slip of a factor.
   - id: separation-bound
     kind: value
     text: >-
@@ -359,6 +369,11 @@ claims:
     given: {k: "0.00327", sm: "5"}
     expr: "(k*sm*100 + 1.6 + Abs(k*sm*100 - 1.6))/2"
     value: 1.6
+    survivors: >-
+      coefficient 5 -> 4 @ given.sm (s = 4 m, d = 1.308 cm): weak by what the claim asserts. It is a bound, "never more
+      than 1.6 cm apart", checked as max(d, 1.6) = 1.6, and a smaller s gives a smaller d, which still satisfies it; a
+      bound cannot catch a slip that makes the bounded quantity smaller. The value of d itself is separation-value,
+      where s = 4 m gives 1.308 cm and is refuted.
   - id: kinetic-energy-constant
     kind: identity
     text: "Force free motion means the angular momentum vector L is constant in time and stationary, as well as the rotational kinetic energy ... T = (1/2) omega . L is constant"

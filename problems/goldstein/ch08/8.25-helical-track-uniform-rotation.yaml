@@ -167,6 +167,11 @@ claims:
     note: "Checked for the corrected H (the constant-term slip does not affect conservation)."
     quantity: "(p_theta - m*a**2*omega)**2/(2*m*(a**2 + c**2)) - m*a**2*omega**2/2 - m*g*c*theta"
     hamiltonian: "(p_theta - m*a**2*omega)**2/(2*m*(a**2 + c**2)) - m*a**2*omega**2/2 - m*g*c*theta"
+    survivors: >-
+      coefficient 2 -> 3 @ hamiltonian (-m a^2 omega^2/3 for -m a^2 omega^2/2): equivalent. The term is a constant
+      (omega is the cylinder's fixed rate), so the slip adds the constant m a^2 omega^2/6 to H, which changes no
+      Poisson bracket: [quantity, H] and the dynamics are the same. The constant term itself is checked in
+      rot-hamiltonian-corrected (the Legendre transform), where the same slip is refuted.
 unchecked:
   - text: "Identify the physical nature of the Hamiltonian in each case (the rotating-frame H is conserved)"
     reason: "the text gives no identification beyond 'conserved'; nothing further to check"

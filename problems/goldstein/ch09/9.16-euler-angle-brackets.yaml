@@ -60,6 +60,14 @@ claims:
     given: {phidot: {tex: '\frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}'}}
     lhs: [{tex: '\{\mathrm{phidot}, f\}'}, {tex: '\frac{\partial\,\mathrm{phidot}}{\partial p_\theta}'}]
     rhs: [{tex: '-\left(\frac{\partial \,\mathrm{phidot}}{\partial p_\theta}\frac{\partial f}{\partial \theta} + \frac{\partial \,\mathrm{phidot}}{\partial p_\phi}\frac{\partial f}{\partial \phi} + \frac{\partial \,\mathrm{phidot}}{\partial p_\psi}\frac{\partial f}{\partial \psi}\right)'}, 0]
+    survivors: >-
+      drop-term @ given.phidot (p_phi/(I1 sin^2 theta), the p_psi cos theta term dropped) and exponent 2 -> 1 @
+      given.phidot (sin theta for sin^2 theta): weak by what the text asserts. Both of the text's statements here are
+      structural: [phi', f] = -(d phi'/dp_i)(df/dq_i) holds for every function phi' of the angles and momenta once f
+      has no momenta, and "phi' doesn't depend on p_theta" holds for every form of phi' built from p_phi, p_psi and
+      theta, as both mutants are; neither statement depends on the formula for phi'. That formula is checked against
+      the Lagrangian in rates-from-lagrangian and phi-dot-from-goldstein, and the bracket's value in phi-dot-bracket
+      and phi-dot-bracket-final-corrected, which carry their own phidot.
   - id: phi-dot-bracket
     kind: poisson-bracket
     text: "[phi', f] = (-1/(I1 sin^2 theta) df/dphi) + (cos theta/(I1 sin^2 theta) df/dpsi)"
@@ -93,6 +101,13 @@ claims:
     given: {psidot: {tex: '\frac{p_\psi}{I_3} - \frac{p_\phi - p_\psi\cos\theta}{I_1\sin^2\theta}\cos\theta'}}
     lhs: {tex: '\{\mathrm{psidot}, f\}'}
     rhs: {tex: '-\left(\frac{\partial \,\mathrm{psidot}}{\partial p_\theta}\frac{\partial f}{\partial \theta} + \frac{\partial \,\mathrm{psidot}}{\partial p_\phi}\frac{\partial f}{\partial \phi} + \frac{\partial \,\mathrm{psidot}}{\partial p_\psi}\frac{\partial f}{\partial \psi}\right)'}
+    survivors: >-
+      drop-term @ given.psidot (the p_psi/I3 term dropped) and exponent 2 -> 3 @ given.psidot (sin^3 theta for
+      sin^2 theta): weak by what the text asserts. The text's statement, [psi', f] = -(d psi'/dp_i)(df/dq_i), is the
+      Poisson bracket with a function f of the angles alone, and holds for every function psi' of the angles and
+      momenta, so it cannot see a slip in the formula for psi'. That formula is checked against the Lagrangian in
+      rates-from-lagrangian, and the bracket's value in psi-dot-corrected and psi-dot-bracket-final, which carry their
+      own psidot.
   - id: psi-dot
     kind: derivation
     text: >-

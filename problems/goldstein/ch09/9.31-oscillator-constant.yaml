@@ -14,6 +14,11 @@ claims:
     given: {omega: {tex: '\sqrt{k/m}'}}
     quantity: {tex: '\ln(p + i m\omega q) - i\omega t'}
     hamiltonian: {tex: '\frac{p^2}{2m} + \frac{k q^2}{2}'}
+    survivors: >-
+      sign @ given.omega (omega = -sqrt(k/m)): equivalent. The check uses omega only through omega^2 = k/m: with the
+      other root, u = ln(p - i m sqrt(k/m) q) + i sqrt(k/m) t is the complex conjugate of the text's u (q, p real), and
+      [u, H] = i omega (p + i m omega q)/(p + i m omega q) = i omega still cancels -i omega, so it is a constant of the
+      motion too. Which root is named omega is a convention the statement does not depend on.
   - id: hamiltonian
     kind: hamiltonian
     text: "The Hamiltonian is H(q, p) = p^2/2m + k q^2/2"

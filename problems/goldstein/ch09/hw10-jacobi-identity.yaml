@@ -21,6 +21,10 @@ claims:
       lines that open with a space), so it starts on page 135 and runs onto 136.
       Checked for two degrees of freedom with u, v, w arbitrary functions of (q1, q2, p1, p2).
     functions: [u, v, w]
+    survivors: >-
+      sign @ functions.1, functions.2 and functions.3 (-u, -v or -w for u, v or w): equivalent. The Jacobi sum
+      [u, [v, w]] + [v, [w, u]] + [w, [u, v]] is linear in each of u, v, w, so negating one of them negates the whole
+      sum, and -0 = 0: each mutant is the same identity for another arbitrary function (-u is as arbitrary as u).
   - id: bracket-index-form
     kind: identity
     text: "With u_i = du/d eta_i, the Poisson bracket becomes [u, v] = u_i J_ij v_j"
