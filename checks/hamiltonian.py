@@ -25,10 +25,11 @@ def dimensions(claim, d):
       fields={"lagrangian": Expr("the Lagrangian in the coordinates and their _dot derivatives"),
               "hamiltonian": Expr("the claimed Hamiltonian in the coordinates and the momenta of canonical.p")})
 def check(claim, engine):
-    """H is the Legendre transform of L: H(q, p) at p = dL/dq' equals sum p q' - L, and its velocities are
-    the Lagrangian's, q' = dH/dp there, for each coordinate L depends on (a file may hold two systems, in
-    coordinates of their own). The second part refutes an H that agrees with sum p q' - L only because L is
-    degenerate in a velocity (L with v but without v': p_v = 0, and an H without its p_v^2 term agrees)."""
+    """H is the Legendre transform of L: H(q, dL/dq') = sum p q' - L, and q' = dH/dp there.
+
+    The velocities are compared for each coordinate L depends on (a file may hold two systems, in coordinates
+    of their own). They refute an H that agrees with sum p q' - L only because L is degenerate in a velocity
+    (L with v but without v': p_v = 0, and an H without its p_v^2 term agrees)."""
     f, table = claim.fields, claim.problem.table
     coordinates = list(table.coordinates.values())
     qs, ps = claim.problem.canonical
