@@ -141,6 +141,27 @@ class _Jobs(click.ParamType):
         return click.IntRange(1, 64).convert(value, param, ctx)
 
 
+def _selection_options(command):
+    """-k and --kind: which claims a command checks (`run`, `mutate`)."""
+    command = click.option("--kind", type=click.Choice(sorted(all_kinds())), help="Only claims of this kind.")(command)
+    return click.option("-k", "patterns", multiple=True, metavar="PATTERN",
+                        help="Only claims whose id (file stem/claim id) contains PATTERN, or matches it as a glob "
+                             "(with * ? [ ]); repeat -k for several, a claim matching any. Unlike pytest's -k, "
+                             "there are no and/or/not expressions.")(command)
+
+
+def _executor_options(command):
+    """--executor and --scheduler: where a command checks its claims (`run`, `mutate`)."""
+    command = click.option("--scheduler", metavar="ADDRESS",
+                           help="With --executor dask: its scheduler (default: a LocalCluster).")(command)
+    return click.option("--executor", type=click.Choice(EXECUTOR_CHOICES), default=EXECUTOR_CHOICES[0],
+                        show_default=True,
+                        help="local: forked workers here; dask: a Dask cluster (the README's Beyond one machine).")(command)
+
+
+_jobs_option = click.option("--jobs", "-j", default=DEFAULT_JOBS, show_default=True, type=_Jobs(),
+                            help="Claims checked at once; auto: one per CPU.")
+
 # What each command takes from [tool.claimcheck]: its key -> the command's parameter.
 _CONFIGURED = {
     "run": {"paths": "paths", "jobs": "jobs", "timeout": "timeout", "samples": "samples", "seed": "seed",
@@ -192,19 +213,12 @@ def main(ctx, color):
 @_samples_option
 @_seed_option
 @_timeout_option
-@click.option("--jobs", "-j", default=DEFAULT_JOBS, show_default=True, type=_Jobs(),
-              help="Claims checked at once; auto: one per CPU.")
-@click.option("-k", "patterns", multiple=True, metavar="PATTERN",
-              help="Only claims whose id (file stem/claim id) contains PATTERN, or matches it as a glob "
-                   "(with * ? [ ]); repeat -k for several, a claim matching any. Unlike pytest's -k, there "
-                   "are no and/or/not expressions.")
-@click.option("--kind", type=click.Choice(sorted(all_kinds())), help="Only claims of this kind.")
+@_jobs_option
+@_selection_options
 @_backend_option
 @_cache_dir_option
 @click.option("--no-cache", is_flag=True, help="Check every claim again; neither read nor write the cache.")
-@click.option("--executor", type=click.Choice(EXECUTOR_CHOICES), default=EXECUTOR_CHOICES[0], show_default=True,
-              help="local: forked workers here; dask: a Dask cluster (the README's Beyond one machine).")
-@click.option("--scheduler", metavar="ADDRESS", help="With --executor dask: its scheduler (default: a LocalCluster).")
+@_executor_options
 @click.option("--mutation", "mutation_path", type=click.Path(exists=True, dir_okay=False),
               help="A mutation report (claimcheck mutate --json) whose claim strengths the HTML report shows.")
 @_source_option

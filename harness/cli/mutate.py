@@ -17,8 +17,9 @@ from harness.cli import (
     _backend_option,
     _cache_dir_option,
     _executor,
+    _executor_options,
     _hypothesis_home,
-    _Jobs,
+    _jobs_option,
     _load,
     _nothing_selected,
     _opened_cache,
@@ -27,13 +28,13 @@ from harness.cli import (
     _samples_option,
     _seed_option,
     _select,
+    _selection_options,
     _timeout_option,
     _writable,
     main,
 )
 from harness.language.errors import printable
-from harness.language.kinds import all_kinds
-from harness.settings import DEFAULT_JOBS, EXECUTOR_CHOICES, Settings
+from harness.settings import Settings
 
 SHOWN = 100  # characters of a surviving mutant's text in the table
 
@@ -46,17 +47,12 @@ SHOWN = 100  # characters of a surviving mutant's text in the table
 @_samples_option
 @_seed_option
 @_timeout_option
-@click.option("--jobs", "-j", default=DEFAULT_JOBS, show_default=True, type=_Jobs(),
-              help="Claims checked at once; auto: one per CPU.")
-@click.option("-k", "patterns", multiple=True, metavar="PATTERN",
-              help="Only claims whose id contains PATTERN, or matches it as a glob (as for `run`).")
-@click.option("--kind", type=click.Choice(sorted(all_kinds())), help="Only claims of this kind.")
+@_jobs_option
+@_selection_options
 @_backend_option
 @_cache_dir_option
 @click.option("--no-cache", is_flag=True, help="Check every claim and mutant again; neither read nor write the cache.")
-@click.option("--executor", type=click.Choice(EXECUTOR_CHOICES), default=EXECUTOR_CHOICES[0], show_default=True,
-              help="local: forked workers here; dask: a Dask cluster.")
-@click.option("--scheduler", metavar="ADDRESS", help="With --executor dask: its scheduler (default: a LocalCluster).")
+@_executor_options
 def mutate(paths, json_path, per_claim, samples, seed, timeout, jobs, patterns, kind, backend, cache_dir, no_cache,
            executor, scheduler):
     """Make the slips a solution manual makes in each claim under PATHS expected to hold, check each mutant,
