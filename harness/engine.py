@@ -21,6 +21,7 @@ from harness.language.verdicts import Outcome, Part, Verdict, describe_counterex
 from harness.limits import StrategyTimeout, time_limit
 from harness.numeric import evaluation as numeric
 from harness.numeric import sampling
+from harness.numeric.screen import Screen
 from harness.settings import Settings, backend_title
 
 QUICK_SECONDS = 2.0  # per part and backend, in the first, cheap pass
@@ -56,7 +57,8 @@ class Engine:
         sides = [([self.jet(l) for l, _ in c.pairs], [self.jet(r) for _, r in c.pairs]) for c in comparisons]
         differences = [[l - r for l, r in zip(lhs, rhs)] for lhs, rhs in sides]
         proofs = [{b.name: self.prove(b, d, where, quick=True) for b in self.backends} for d in differences]
-        samples = [self.sample(lhs, rhs, where, c) for c, (lhs, rhs) in zip(comparisons, sides)]
+        samples = [self.sample(lhs, rhs, where, c, proved=all(p.result == "zero" for p in proof.values()))
+                   for c, (lhs, rhs), proof in zip(comparisons, sides, proofs)]
         # Each backend's full ladder, only where it can still change that backend's answer: a part with a
         # confirmed counterexample is refuted (the quick pass above has already looked for a conflict).
         for b in self.backends:
@@ -86,7 +88,9 @@ class Engine:
         self.spent[backend.name] += result.seconds
         return result
 
-    def sample(self, lhs: list, rhs: list, where: list, comparison: Comparison) -> sampling.SearchResult:
+    def sample(self, lhs: list, rhs: list, where: list, comparison: Comparison,
+               proved: bool = False) -> sampling.SearchResult:
+        """Search for a counterexample; proved: every backend has reduced it to zero (fewer points, a check)."""
         exprs, families = sampling.concretize(lhs + rhs + [c for c in where], self.table)
         n = len(lhs)
         values, conditions = exprs[:2 * n], exprs[2 * n:]
@@ -98,10 +102,13 @@ class Engine:
         integral = any(v.has(sp.Integral) for v in values)
         max_dps = 2 * numeric.CONFIRM_DPS if integral else numeric.MAX_DPS
         tolerance = (numeric.REL_TOL, 0)  # no absolute floor: rounding is measured against the terms of each side
+        screen = Screen(sides, numeric.REL_TOL)
 
         def probe(point):
             if not condition_check.hold(point):
                 return None
+            if screen(point):  # clear agreement in double precision; anything else is mpmath's to judge
+                return True
             try:  # a disagreement counts only once its digits are stable as the precision rises
                 verdict = numeric.judge(sides, point, *tolerance, max_dps=max_dps)
             except numeric.InvalidPoint:
@@ -112,10 +119,11 @@ class Engine:
             return {"component": i, "lhs": numeric.show(values[0]), "rhs": numeric.show(values[1]),
                     "values": values, "dps": dps}
 
+        wanted = self.settings.sanity_samples if proved and self.backends else self.settings.samples
         size = sampling.domain_size(declarations.values())
-        needed = min(self.settings.samples, size) if size is not None else self.settings.samples
+        needed = min(wanted, size) if size is not None else wanted
         special = sampling.singular_points(values + conditions, symbols)
-        result = sampling.search(probe, declarations, samples=self.settings.samples, seed_value=self.seed,
+        result = sampling.search(probe, declarations, samples=wanted, seed_value=self.seed,
                                  special=special, shrink=self.settings.shrink)
         result.needed = needed
         result.rests_on_integral = integral

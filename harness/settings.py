@@ -30,6 +30,13 @@ class Settings:
         return self.timeout * 0.35
 
     @property
+    def sanity_samples(self) -> int:
+        """Valid sample points for a part every backend has already reduced to zero: they are a check on
+        the backends (a CAS that wrongly cancels a false claim meets a counterexample: a conflict), not the
+        evidence, and a false identity is false at almost every point."""
+        return max(1, self.samples // 5)
+
+    @property
     def per_strategy(self) -> float:
         return max(1.0, self.timeout * 0.2)
 
