@@ -20,8 +20,10 @@ checked any claim outside the edited file. --naive-only runs (d) alone.
       claims that hold (harness.audit.mutation: one slip each, checked as a user's claim is, counterexample
       shrunk), one job, no cache. --refutation-only runs (e) alone.
 
-The cold run against an older commit (issue 11's ratio) is run by hand: `git worktree add /tmp/old REV`
-and `python bench/perf.py --library problems` there, in the same session.
+  (f) against REV (--against REV, e.g. the commit issue 11 was measured on): REV's own README command,
+      `run problems --jobs N`, cold, on REV's own library in a git worktree of REV (its code, its claims:
+      an older harness cannot read today's specs), beside (a); the ratio of the wall times, and of the
+      times per claim.
 """
 
 from __future__ import annotations
@@ -49,6 +51,24 @@ def timed_run(library, cache_dir, report, jobs):
     if done.returncode not in (0, 1):
         sys.exit(f"the run failed (exit {done.returncode}):\n{done.stderr[-2000:]}")
     return seconds, json.loads(Path(report).read_text())
+
+
+def cold_run_at(revision, scratch, jobs):
+    """(wall seconds, claims) of REV's own library checked by REV's own code, in a worktree of REV."""
+    tree = scratch / "against"
+    subprocess.run(["git", "worktree", "add", "--detach", str(tree), revision], cwd=ROOT, check=True,
+                   capture_output=True)
+    try:
+        report = scratch / "against.json"
+        command = [sys.executable, "-m", "harness.cli", "run", "problems", "--jobs", str(jobs), "--json", str(report)]
+        start = time.perf_counter()  # `python -m` from the worktree imports the worktree's harness and checks
+        done = subprocess.run(command, capture_output=True, text=True, cwd=tree)
+        seconds = time.perf_counter() - start
+        if done.returncode not in (0, 1):
+            sys.exit(f"the run at {revision} failed (exit {done.returncode}):\n{done.stderr[-2000:]}")
+        return seconds, len(json.loads(report.read_text())["claims"])
+    finally:
+        subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT, capture_output=True)
 
 
 def without_timing(value):
@@ -184,6 +204,7 @@ def main():
     parser.add_argument("--timeout", type=float, default=60.0, help="seconds per claim in (d)")
     parser.add_argument("--slips", type=int, default=300, metavar="N", help="claims whose one slip (e) checks")
     parser.add_argument("--refutation-only", action="store_true", help="run (e) alone (errata from a quick run)")
+    parser.add_argument("--against", metavar="REV", help="(f): also the cold run of REV's own library at REV")
     args = parser.parse_args()
     sys.path.insert(0, str(ROOT))
     if args.refutation_only:
@@ -205,6 +226,8 @@ def main():
         warm_s, warm = timed_run(library, cache_dir, scratch / "warm.json", args.jobs)
         edited = edit_one_file(library)
         edited_s, after = timed_run(library, cache_dir, scratch / "edited.json", args.jobs)
+        if args.against:
+            against_s, against_n = cold_run_at(args.against, scratch, args.jobs)
     checked = lambda report: [c for c in report["claims"] if not c["cached"]]
     outside = [c["id"] for c in checked(after) if Path(c["file"]).name != edited.name]
     inside = [c for c in after["claims"] if Path(c["file"]).name == edited.name]
@@ -214,6 +237,10 @@ def main():
           f"{cold['summary']['mismatches']}")
     for name, seconds, count in rows:
         print(f"{name:40s} {seconds:8.1f} s  {count:4d} checked  {seconds / cold_s:6.3f} x cold")
+    if args.against:
+        n = len(cold["claims"])
+        print(f"cold at {args.against} ({against_n} claims, its own library) {against_s:8.1f} s; this commit / "
+              f"{args.against}: {cold_s / against_s:.3f} (per claim {cold_s / n / (against_s / against_n):.3f})")
     refutation_times([c["seconds"] for c in cold["claims"] if not c["expect"] and c["verdict"] == "refuted"],
                      args.library, args.slips)
     failures = []

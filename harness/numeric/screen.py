@@ -5,14 +5,15 @@ The screen only ever says "agree" (True) or "ask mpmath" (None), never "disagree
 still found, confirmed and shrunk by `evaluation.judge` at 30 digits and more. It answers only where the
 answer is clear in double precision: every term a finite real float, no side near 0 or overflow, no
 cancellation between a side's terms beyond what its rounding allows, and the sides equal to a hundredth
-of the comparison's tolerance. A quadrature is scipy's (QUADPACK), accepted only when its own error
-estimate is small against its value. Anything else (a complex value, an exception, a node the printer does
-not know, a complex sample value) goes to mpmath, as every point did before.
+of the comparison's tolerance. A quadrature is scipy's (QUADPACK), accepted only when it raises no
+warning and its own error estimate is small against its value. Anything else (a complex value, an
+exception, a node the printer does not know, a complex sample value) goes to mpmath, as every point did.
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from fractions import Fraction
 
 import sympy as sp
@@ -48,8 +49,10 @@ class Unsure(Exception):
 
 def dquad(f, lower, upper):
     """scipy's quadrature, when its error estimate is small against the value; else Unsure."""
-    from scipy.integrate import quad  # only claims with an integral pay for scipy's import
-    value, error = quad(f, lower, upper, epsabs=0, epsrel=QUAD_RELATIVE / 10, limit=QUAD_SUBINTERVALS)
+    from scipy.integrate import IntegrationWarning, quad  # only claims with an integral pay for scipy's import
+    with warnings.catch_warnings():  # QUADPACK's warning (no convergence, roundoff, a divergence): ask mpmath
+        warnings.simplefilter("error", IntegrationWarning)
+        value, error = quad(f, lower, upper, epsabs=0, epsrel=QUAD_RELATIVE / 10, limit=QUAD_SUBINTERVALS)
     if not (math.isfinite(value) and error <= QUAD_RELATIVE * abs(value)):
         raise Unsure
     return value

@@ -1,0 +1,53 @@
+"""Issue 11 item 3: the double-precision screen (harness/numeric/screen.py) says "agree" only where the
+sides clearly agree in floating point, and hands every other point to mpmath."""
+
+from fractions import Fraction
+
+import sympy as sp
+from conftest import load_case_file
+from test_soundness_sampling import HOSTILE, _check
+
+from harness.numeric import evaluation
+from harness.numeric.screen import Screen
+from harness.runner import run_claims
+from harness.settings import Settings
+
+x, y, a = sp.symbols("x y a", real=True)
+
+
+def screen(lhs, rhs, symbols=(x,)):
+    return Screen(evaluation.Sides([(lhs, rhs)], list(symbols)), evaluation.REL_TOL)
+
+
+def test_clear_agreement_is_accepted():
+    assert screen(sp.sin(x) ** 2 + sp.cos(x) ** 2, sp.Integer(1))({x: Fraction(3, 7)}) is True
+    assert screen(sp.Integral(y * x, (y, 0, x)), x ** 3 / 2)({x: Fraction(5, 4)}) is True
+
+
+def test_everything_unclear_goes_to_mpmath():
+    point = {x: Fraction(3, 2)}
+    assert screen(x * (1 + sp.Rational(1, 10 ** 6)), x)(point) is None          # a real difference
+    assert screen(x * (1 + sp.Rational(1, 10 ** 10)), x)(point) is None         # inside the tolerance, not by far
+    assert screen(2 * sp.exp(-800 - x ** 2), sp.exp(-800 - x ** 2))(point) is None  # underflow: 0.0 = 0.0
+    assert screen(10 ** 20 * (1 + x) ** 2 - 10 ** 20 * (x ** 2 + 2 * x + 1) + x, x)(point) is None  # cancellation
+    assert screen(sp.sqrt(x), sp.sqrt(x))({x: Fraction(-2)}) is None            # a complex value
+    assert screen(1 / (x - 1), 1 / (x - 1))({x: Fraction(1)}) is None           # a pole
+    assert screen(sp.exp(x), sp.exp(x))({x: Fraction(10 ** 6)}) is None       # an overflow
+    assert screen(sp.besselj(0, x), sp.besselj(0, x))(point) is None            # a function it cannot print
+    assert screen(x, x)({x: (Fraction(1), Fraction(2))}) is None                # a complex sample value
+    assert screen(sp.Integral(1 / sp.sqrt(sp.Abs(y - x)), (y, 0, 2)), sp.Integer(1))(point) is None  # no quadrature
+
+
+def test_false_claims_that_fool_double_precision_are_still_refuted():
+    _check("double-precision.yaml")
+
+
+def test_a_part_every_backend_proved_is_sampled_as_a_check():
+    """Settings.sanity_samples points for a part every backend reduced to zero in the quick pass; the full
+    count otherwise (an integral is not evaluated in the quick pass)."""
+    problem, _ = load_case_file(HOSTILE / "double-precision.yaml")
+    claims = {c.id: c for c in problem.claims}
+    settings = Settings(samples=60, seed=0, timeout=60.0)
+    quick, integral = run_claims([claims["polynomial-true"], claims["integral-true"]], settings, jobs=1)
+    assert quick["verdict"] == "proved" and quick["steps"][0]["valid_samples"] == settings.sanity_samples == 12
+    assert integral["verdict"] == "proved" and integral["steps"][0]["valid_samples"] == 60
