@@ -62,13 +62,13 @@ def cold_run_at(revision, scratch, jobs):
         report = scratch / "against.json"
         command = [sys.executable, "-m", "harness.cli", "run", "problems", "--jobs", str(jobs), "--json", str(report)]
         start = time.perf_counter()  # `python -m` from the worktree imports the worktree's harness and checks
-        done = subprocess.run(command, capture_output=True, text=True, cwd=tree)
+        done = subprocess.run(command, capture_output=True, text=True, cwd=tree, check=False)
         seconds = time.perf_counter() - start
         if done.returncode not in (0, 1):
             sys.exit(f"the run at {revision} failed (exit {done.returncode}):\n{done.stderr[-2000:]}")
         return seconds, len(json.loads(report.read_text())["claims"])
     finally:
-        subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT, capture_output=True)
+        subprocess.run(["git", "worktree", "remove", "--force", str(tree)], cwd=ROOT, capture_output=True, check=False)
 
 
 def without_timing(value):
@@ -205,6 +205,7 @@ def main():
     parser.add_argument("--slips", type=int, default=300, metavar="N", help="claims whose one slip (e) checks")
     parser.add_argument("--refutation-only", action="store_true", help="run (e) alone (errata from a quick run)")
     parser.add_argument("--against", metavar="REV", help="(f): also the cold run of REV's own library at REV")
+    parser.add_argument("--cold-json", type=Path, metavar="PATH", help="keep the cold run's JSON report here")
     args = parser.parse_args()
     sys.path.insert(0, str(ROOT))
     if args.refutation_only:
@@ -223,6 +224,8 @@ def main():
         library, cache_dir = scratch / "problems", scratch / "cache"
         shutil.copytree(args.library, library)
         cold_s, cold = timed_run(library, cache_dir, scratch / "cold.json", args.jobs)
+        if args.cold_json:
+            shutil.copyfile(scratch / "cold.json", args.cold_json)
         warm_s, warm = timed_run(library, cache_dir, scratch / "warm.json", args.jobs)
         edited = edit_one_file(library)
         edited_s, after = timed_run(library, cache_dir, scratch / "edited.json", args.jobs)

@@ -82,7 +82,7 @@ class Screen:
             self._function = sp.lambdify(self.symbols, exprs, modules=[{"dquad": dquad}, "math"],
                                          printer=DoublePrinter({"fully_qualified_modules": False, "strict": True}),
                                          dummify=True)
-        except Exception:  # a node the printer does not know: mpmath evaluates it
+        except Exception:  # noqa: BLE001 - a node the printer does not know, however it fails: mpmath evaluates it
             self._function = None
 
     def __call__(self, point) -> bool | None:
@@ -92,7 +92,7 @@ class Screen:
         try:
             terms = self._function(*[_as_float(point[s]) for s in self.symbols])
             return True if all(self._agree(terms, sides) for sides in self.layout) else None
-        except Exception:  # overflow, a domain error, a division by zero, Unsure: mpmath decides the point
+        except Exception:  # noqa: BLE001 - overflow, a domain error, a pole, Unsure, anything: mpmath decides
             return None
 
     def _agree(self, terms, sides):
