@@ -52,7 +52,8 @@ def highest_derivatives(exprs, table):
     """For each coordinate, the symbol of its highest time derivative in any of the expressions."""
     order = {}
     for e in exprs:
-        for s in e.free_symbols & set(table.jet):
+        # In the order of the names: a set's order follows string hashing, which differs between processes.
+        for s in sorted(e.free_symbols & set(table.jet), key=str):
             q, n = table.jet[s]
             if n > 0:
                 order[q] = max(order.get(q, 0), n)
