@@ -17,7 +17,9 @@ with the size is the exponent b of wall ~ claims^b fitted over the local steps: 
 (a margin for a shared machine's noise). Exit 1 when any verdict measured is not the expected one.
 
 Options after the library's: --backend, --samples, --timeout and --run-seed are passed to `claimcheck run`.
-A 10x run of the library takes hours on 2 CPUs: the progress of `claimcheck run` is shown as it goes.
+A 10x run of the library takes hours on 2 CPUs: the progress of `claimcheck run` is shown as it goes. In parts,
+with the same --out and options: `--steps 1,10 --no-dask --no-html`, then `--steps 10 --no-local` (the Dask
+run and the HTML report's measure), each about 1.5-2 h on 2 CPUs.
 """
 
 from __future__ import annotations
@@ -183,6 +185,8 @@ def main(argv=None):
     parser.add_argument("--slips", type=float, default=0.1)
     parser.add_argument("--dimension-kills", action="store_true")
     parser.add_argument("--no-dask", dest="dask", action="store_false", help="skip the run on a Dask LocalCluster")
+    parser.add_argument("--no-local", dest="local", action="store_false",
+                        help="skip the local runs of --steps (with --steps 10: the Dask run alone, for a session of its own)")
     parser.add_argument("--no-html", dest="html", action="store_false", help="skip the HTML report's measure")
     parser.add_argument("--loads", type=int, default=5, help="loads of the HTML index measured")
     parser.add_argument("--backend", choices=("sympy", "maxima", "both"))
@@ -204,7 +208,7 @@ def main(argv=None):
                          (row["executor"], row["copies"], row["options"])] + [row]
         state_path.write_text(json.dumps(state, indent=1), encoding="utf-8")
 
-    for k in steps:
+    for k in steps if args.local else ():
         keep(measure_run(args, manifest, "local", k, expected))
     if args.scale in steps and args.dask:
         try:
