@@ -102,7 +102,7 @@ class Engine:
         integral = any(v.has(sp.Integral) for v in values)
         max_dps = 2 * numeric.CONFIRM_DPS if integral else numeric.MAX_DPS
         tolerance = (numeric.REL_TOL, 0)  # no absolute floor: rounding is measured against the terms of each side
-        screen = Screen(sides, numeric.REL_TOL)
+        screen = Screen(sides, tolerance[0])
 
         def probe(point):
             if not condition_check.hold(point):

@@ -20,6 +20,7 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from harness.language.vocabulary import MatrixExpEntry
+from harness.numeric.evaluation import SLOW_ONLY
 
 MARGIN = 100                    # the sides agree to REL_TOL / MARGIN: far inside the tolerance
 TERM_ROUNDING = 1e-13           # relative error of one term in double precision (a few dozen ulps)
@@ -68,15 +69,15 @@ class Screen:
     """The terms of `evaluation.Sides`, compiled for double precision; call it at a point."""
 
     def __init__(self, sides, rel_tol):
-        self.layout, self.symbols = sides.layout, sides.symbols
+        self.symbols = sides.symbols
         self.tolerance = float(rel_tol) / MARGIN
         self._function = None
         exprs = sides.evaluator.exprs
         # A pair whose sides are both the number 0 agrees everywhere (its 0.0 is exact, not an underflow).
-        self.layout = [pair for pair in self.layout
+        self.layout = [pair for pair in sides.layout
                        if not all(exprs[start + k] == 0 for start, count, _ in pair for k in range(count))]
-        if any(e.has(sp.Sum, sp.Product, sp.Limit, MatrixExpEntry) or not e.free_symbols <= set(self.symbols)
-               for e in exprs):
+        # What mpmath's own printer cannot print either (evaluation.SLOW_ONLY), and matrix exponentials.
+        if any(e.has(*SLOW_ONLY, MatrixExpEntry) or not e.free_symbols <= set(self.symbols) for e in exprs):
             return
         try:
             self._function = sp.lambdify(self.symbols, exprs, modules=[{"dquad": dquad}, "math"],
