@@ -52,7 +52,7 @@ from harness.cache import claim_key, code_fingerprint
 from harness.language.errors import printable
 from harness.language.spec import Claim, build_problem, read_yaml
 from harness.language.verdicts import Outcome
-from harness.runner import LocalExecutor, Report, record
+from harness.runner import LocalExecutor, Report, prepare_to_fork, record
 from harness.settings import Settings
 
 PLUGIN_PREFIX = "claimcheck-"  # a plugin per executor: two runs sharing a cluster keep apart
@@ -307,6 +307,7 @@ def _prepare(worker) -> None:
     from hypothesis.configuration import set_hypothesis_home_dir
     # hypothesis's files: in the worker's scratch folder (removed with the worker), never its current folder
     set_hypothesis_home_dir(tempfile.mkdtemp(prefix="claimcheck-hypothesis-", dir=worker.local_directory))
+    prepare_to_fork()  # in the worker's main thread (its event loop): each task then forks a warm child
 
 
 def _check_on_worker(task: dict) -> tuple[dict, bool]:

@@ -170,6 +170,18 @@ def test_each_dask_worker_uses_one_maxima_for_all_its_claims(executor, tmp_path)
         "one Maxima started per worker, by the worker itself: no claim's child started its own"
     assert all(w["maxima"] and _alive(w["maxima"]) for w in workers.values())
     assert sum(w["checked"] for w in workers.values()) == len(claims) and all(w["checked"] for w in workers.values())
+    assert all(executor.client.run(_ready_to_fork).values()), "each worker warmed up once before its first fork"
+
+
+def _ready_to_fork():
+    """In a worker (client.run: its main thread): the warm-up ran here, and what it left is frozen."""
+    import gc
+
+    import hypothesis.core
+
+    from harness import runner
+    return (runner._ready_to_fork == [os.getpid()] and gc.get_freeze_count() > 0
+            and hypothesis.core.threadlocal._hypothesis_global_random is not None)
 
 
 @pytest.mark.skipif(not maxima.available(), reason="Maxima is not installed")

@@ -66,6 +66,43 @@ def test_the_same_seed_gives_the_same_verdicts(tmp_path):
     assert any(example for _, _, example, _ in runs[0]), "the comparison must include counterexamples"
 
 
+def test_the_warm_up_claims_take_the_paths_they_warm():
+    """A warm-up claim that errored would warm nothing, and no verdict would say so."""
+    from harness import runner
+    from harness.language.spec import build_problem
+    settings = Settings(samples=10, backends=("sympy",))
+    verdicts = {c.id: runner.check_claim(c.parse(), settings).verdict for c in build_problem(runner.WARM_UP, "w").claims}
+    assert verdicts == {"product-rule": "proved", "square-slip": "refuted"}
+
+
+_FRESH_RUN = """
+import json, sys
+from harness import runner
+from harness.language.spec import load_problem
+from harness.settings import Settings
+if sys.argv[2] == "cold":
+    runner._ready_to_fork.append(0)  # as if already done: no warm-up, no freeze
+claims = load_problem(sys.argv[1]).claims
+results = runner.run_claims(claims, Settings(samples=40, seed=3), jobs=2)
+untimed = lambda v: ({k: untimed(x) for k, x in v.items() if k != "seconds"} if isinstance(v, dict)
+                     else [untimed(x) for x in v] if isinstance(v, list) else v)
+print(json.dumps(untimed(results)))
+print(runner._ready_to_fork == [0], file=sys.stderr)
+"""
+
+
+def test_the_warm_up_before_the_first_fork_changes_no_record():
+    runs = {}
+    for mode in ("cold", "warm"):
+        done = subprocess.run([sys.executable, "-c", _FRESH_RUN, str(HERE / "runs" / "seeded.yaml"), mode],
+                              capture_output=True, text=True, timeout=300)
+        assert done.returncode == 0, done.stderr
+        assert done.stderr.split()[-1] == str(mode == "cold"), "the warm-up ran only where it was not disabled"
+        runs[mode] = json.loads(done.stdout)
+    assert runs["cold"] == runs["warm"]
+    assert any(r["counterexample"] for r in runs["warm"]), "the comparison must include counterexamples"
+
+
 def test_a_time_limit_holds_even_when_python_swallows_the_alarm(monkeypatch):
     """An alarm raised inside a gc callback (hypothesis installs one) is ignored by Python: the limit
     must fire again, or a strategy would run on unbounded until the claim's timeout."""
