@@ -29,12 +29,14 @@ def explain(claim_id, paths, samples, seed, timeout, backend):
     from harness import backends
     from harness.language.verdicts import MEANINGS, Verdict
     from harness.runner import run_claims
-    claims = [c for p in _load(paths) for c in p.claims]
+    # Only a file with a claim the id may name is parsed; the others are read as outlines (their claims' ids).
+    candidate = lambda outline: any(claim_id in c.global_id for c in outline.claims)
+    claims = [c for p in _load(paths, unparsed=lambda outline: not candidate(outline)) for c in p.claims]
     chosen = [c for c in claims if c.global_id == claim_id] or [c for c in claims if claim_id in c.global_id]
     if len(chosen) != 1:
         found = ", ".join(c.global_id for c in chosen[:10]) if chosen else "none"
         raise click.UsageError(printable(f"{claim_id!r} names {len(chosen)} claims, not one ({found})", keep=""))
-    claim = chosen[0]
+    claim = chosen[0].parse()
     try:
         settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=backends.choose(backend))
     except backends.BackendUnavailable as exc:
