@@ -169,9 +169,12 @@ def prepare_to_fork() -> None:
         return
     _ready_to_fork.append(os.getpid())
     if threading.current_thread() is threading.main_thread():  # the time limits are signals: main thread only
-        settings = Settings(samples=10, backends=("sympy",))
-        for claim in build_problem(WARM_UP, "<warm-up>").claims:
-            check_claim(claim.parse(), settings)  # never raises: a failure is each real claim's to report
+        try:
+            settings = Settings(samples=10, backends=("sympy",))
+            for claim in build_problem(WARM_UP, "<warm-up>").claims:
+                check_claim(claim.parse(), settings)
+        except Exception:  # it only warms: whatever failed here, each real claim meets and reports on its own
+            pass
     gc.freeze()
 
 

@@ -1,17 +1,12 @@
 """Bad input: every file under tests/invalid/ must be refused by `claimcheck lint` with exit 2,
 a message naming what its `# error:` lines say, and no traceback."""
 
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from conftest import cli as claimcheck
 
 INVALID = sorted((Path(__file__).parent / "invalid").glob("*.yaml"))
-
-
-def claimcheck(*args):
-    return subprocess.run([sys.executable, "-m", "harness.cli", *args], capture_output=True, text=True, timeout=120)
 
 
 @pytest.mark.parametrize("path", INVALID, ids=[p.stem for p in INVALID])

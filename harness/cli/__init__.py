@@ -67,13 +67,23 @@ def _matches(claim_id, pattern):
     return fnmatch.fnmatch(claim_id, pattern) if any(ch in pattern for ch in "*?[") else pattern in claim_id
 
 
+def _chosen(claim, patterns, kind):
+    """Whether -k (any of the patterns) and --kind select the claim (a Claim, or a ClaimOutline)."""
+    return ((not patterns or any(_matches(claim.global_id, pattern) for pattern in patterns))
+            and (not kind or claim.kind == kind))
+
+
 def _select(problems, patterns, kind):
-    claims = [c for p in problems for c in p.claims]
-    if patterns:
-        claims = [c for c in claims if any(_matches(c.global_id, pattern) for pattern in patterns)]
-    if kind:
-        claims = [c for c in claims if c.kind == kind]
-    return claims
+    return [c for p in problems for c in p.claims if _chosen(c, patterns, kind)]
+
+
+def _unselected(patterns, kind, also=None):
+    """None, or which files need not be parsed: those with no claim that -k and --kind select (their
+    outlines give the ids and kinds), and those that `also` names (the verdict cache's, see _cached_files)."""
+    if not (patterns or kind):
+        return also
+    unselected = lambda outline: not any(_chosen(c, patterns, kind) for c in outline.claims)
+    return unselected if also is None else lambda outline: unselected(outline) or also(outline)
 
 
 class _Main(click.Group):
@@ -240,7 +250,7 @@ def run(paths, json_path, junit_path, html_dir, samples, seed, timeout, jobs, pa
     notice = backends.notice(chosen) if backend == "both" else None  # said once, with the summary
     settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=chosen)
     with _opened_cache(cache_dir, no_cache) as cache:
-        problems = _load(paths, _cached_files(cache, settings))
+        problems = _load(paths, _unselected(patterns, kind, also=_cached_files(cache, settings)))
         claims = _select(problems, patterns, kind)
         if not claims:
             _nothing_selected(problems, patterns, kind)

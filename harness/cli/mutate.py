@@ -30,6 +30,7 @@ from harness.cli import (
     _select,
     _selection_options,
     _timeout_option,
+    _unselected,
     _writable,
     main,
 )
@@ -72,7 +73,7 @@ def mutate(paths, json_path, per_claim, samples, seed, timeout, jobs, patterns, 
         sys.exit(SPEC_ERROR)
     settings = Settings(samples=samples, seed=seed, timeout=timeout, backends=chosen)
     with _opened_cache(cache_dir, no_cache) as cache:
-        problems = _load(paths)
+        problems = _load(paths, _unselected(patterns, kind))
         claims = _select(problems, patterns, kind)
         if not claims:
             _nothing_selected(problems, patterns, kind)
