@@ -91,3 +91,30 @@ def test_dimensions_are_written_as_a_physicist_writes_them():
     assert dimensions.show(dimensions.ONE) == "1"
     assert dimensions.show(L ** dimensions.sp.Rational(1, 2)) == "L^(1/2)"
     assert dimensions.same(M * L / L, M) and not dimensions.same(M, L)
+
+
+def _problem(variable, dimension, factor=2):
+    from harness.language.spec import build_problem
+    return build_problem({
+        "source": {"document": "tests", "chapter": 0, "problem": f"subs-{variable}", "page": 1}, "dimensions": True,
+        "symbols": {"x": {"real": True, "dimension": "L"}, "m": {"positive": True, "dimension": "M"},
+                    variable: {"real": True, "dimension": dimension}, "V": {"function": ["x"], "dimension": "M*L"}},
+        "claims": [{"id": "at-2x", "kind": "identity", "text": "m V'(2x), two ways",
+                    "lhs": f"m*subs(diff(V({variable}), {variable}), {variable}, {factor}*x)",
+                    "rhs": f"subs(diff(V({variable}), {variable}), {variable}, {factor}*x)*m"}],
+    }, f"subs-{variable}.yaml")
+
+
+def test_a_claim_is_checked_in_its_own_names_whatever_else_was_parsed():
+    """SymPy takes Subs that differ only in the names of their variables for equal, and its cache hands out the
+    first one built: a file's m*subs(..., s, x) came back with another file's variable, which this file does not
+    declare (so it had dimension 1, and the claim was refuted by its dimensions; found by bench/synth.py's renamed
+    copies). The variable's dimension is then its point's."""
+    first, second = _problem("s", "L"), _problem("u", "L")
+    (claim,) = second.claims
+    subs = next(iter(claim.fields["lhs"].atoms(__import__("sympy").Subs)))
+    assert str(subs.variables[0]) == "s", "the cache handed out the first file's Subs (the case this test is for)"
+    assert dimensions.check_claim(claim)["consistent"], dimensions.check_claim(claim)
+    assert dimensions.check_claim(first.claims[0])["consistent"]
+    wrong = _problem("w", "T", factor=3)  # a Subs of its own, its variable declared with the wrong dimension
+    assert not dimensions.check_claim(wrong.claims[0])["consistent"]

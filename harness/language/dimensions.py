@@ -278,7 +278,11 @@ class Dimensions:
 
     def _of_Subs(self, expr):
         for variable, point in zip(expr.variables, expr.point):
-            self.declare(variable, self.agree(f"{_shown(point)} put for {variable}", point, self.of(variable)))
+            if variable in self.known or self.table.symbol_named(variable.name) is not None:
+                dimension = self.agree(f"{_shown(point)} put for {variable}", point, self.of(variable))
+            else:  # a name of another file: SymPy takes Subs that differ only in the names of their variables
+                dimension = self.of(point)  # for equal, and its cache hands out the first one built
+            self.declare(variable, dimension)
         return self.of(expr.expr)
 
     def _of_Integral(self, expr):
