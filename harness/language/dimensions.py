@@ -280,8 +280,8 @@ class Dimensions:
         for variable, point in zip(expr.variables, expr.point):
             if variable in self.known or self.table.symbol_named(variable.name) is not None:
                 dimension = self.agree(f"{_shown(point)} put for {variable}", point, self.of(variable))
-            else:  # a name of another file: SymPy takes Subs that differ only in the names of their variables
-                dimension = self.of(point)  # for equal, and its cache hands out the first one built
+            else:  # undeclared (subs needs no declaration), or another file's: SymPy takes Subs that differ
+                dimension = self.of(point)  # only in their variables' names for equal, and caches the first built
             self.declare(variable, dimension)
         return self.of(expr.expr)
 
