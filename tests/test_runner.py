@@ -71,7 +71,8 @@ def test_the_warm_up_claims_take_the_paths_they_warm():
     from harness import runner
     from harness.language.spec import build_problem
     settings = Settings(samples=10, backends=("sympy",))
-    verdicts = {c.id: runner.check_claim(c.parse(), settings).verdict for c in build_problem(runner.WARM_UP, "w").claims}
+    claims = build_problem(runner.WARM_UP, "warm-up.yaml").claims
+    verdicts = {c.id: runner.check_claim(c.parse(), settings).verdict for c in claims}
     assert verdicts == {"product-rule": "proved", "square-slip": "refuted"}
 
 
