@@ -92,7 +92,7 @@ print(runner._ready_to_fork == [0], file=sys.stderr)
 """
 
 
-def test_the_warm_up_before_the_first_fork_changes_no_record():
+def test_the_warm_up_before_a_run_forks_changes_no_record():
     runs = {}
     for mode in ("cold", "warm"):
         done = subprocess.run([sys.executable, "-c", _FRESH_RUN, str(HERE / "runs" / "seeded.yaml"), mode],
