@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import heapq
+from itertools import count
 from fractions import Fraction
 
 import mpmath
@@ -167,6 +168,17 @@ class NumericPrinter(MpmathPrinter):
         return text
 
 
+def compile_at_once(symbols, exprs, **options):
+    """sp.lambdify(symbols, exprs, dummify=True, **options), the same function made faster: lambdify's own
+    dummify rewrites every expression once per argument (quadratic in a claim's size, a third of the time of
+    a proved claim's samples); here each argument becomes a fresh identifier in one rewrite."""
+    taken = {str(s) for e in exprs for s in e.atoms(sp.Symbol)}  # bound variables too
+    names = (f"_x{n}" for n in count())
+    fresh = [sp.Symbol(next(name for name in names if name not in taken)) for _ in symbols]
+    renaming = dict(zip(symbols, fresh))
+    return sp.lambdify(fresh, [e.xreplace(renaming) for e in exprs], dummify=False, **options)
+
+
 def matrix_exp_entry(rows, i, j):
     """What NumericPrinter prints for an entry of exp(M): rows are M's entries at the point."""
     return numeric_matrix_exp(rows, mpmath.mp.prec)[i, j]
@@ -186,8 +198,8 @@ class Evaluator:
         if not any(e.has(*SLOW_ONLY) for e in self.exprs):
             try:
                 functions = {"quad": adaptive_quad, "matrix_exp_entry": matrix_exp_entry}
-                self._fast = sp.lambdify(self.symbols, self.exprs, modules=[functions, "mpmath"],
-                                         printer=NumericPrinter(LAMBDIFY_SETTINGS), dummify=True)
+                self._fast = compile_at_once(self.symbols, self.exprs, modules=[functions, "mpmath"],
+                                             printer=NumericPrinter(LAMBDIFY_SETTINGS))
             except Exception:  # lambdify cannot print some node: evaluate with evalf instead
                 self._fast = None
 

@@ -20,7 +20,7 @@ import sympy as sp
 from sympy.printing.pycode import PythonCodePrinter
 
 from harness.language.vocabulary import MatrixExpEntry
-from harness.numeric.evaluation import SLOW_ONLY
+from harness.numeric.evaluation import SLOW_ONLY, compile_at_once
 
 MARGIN = 100                    # the sides agree to REL_TOL / MARGIN: far inside the tolerance
 TERM_ROUNDING = 1e-13           # relative error of one term in double precision (a few dozen ulps)
@@ -80,9 +80,8 @@ class Screen:
         if any(e.has(*SLOW_ONLY, MatrixExpEntry) or not e.free_symbols <= set(self.symbols) for e in exprs):
             return
         try:
-            self._function = sp.lambdify(self.symbols, exprs, modules=[{"dquad": dquad}, "math"],
-                                         printer=DoublePrinter({"fully_qualified_modules": False, "strict": True}),
-                                         dummify=True)
+            self._function = compile_at_once(self.symbols, exprs, modules=[{"dquad": dquad}, "math"],
+                                             printer=DoublePrinter({"fully_qualified_modules": False, "strict": True}))
         except Exception:  # noqa: BLE001 - a node the printer does not know, however it fails: mpmath evaluates it
             self._function = None
 
