@@ -57,6 +57,7 @@ class Engine:
         sides = [([self.jet(l) for l, _ in c.pairs], [self.jet(r) for _, r in c.pairs]) for c in comparisons]
         differences = [[l - r for l, r in zip(lhs, rhs)] for lhs, rhs in sides]
         proofs = [{b.name: self.prove(b, d, where, quick=True) for b in self.backends} for d in differences]
+        # Refutation first: the first points of each part's search come before any long symbolic work.
         samples = [self.sample(lhs, rhs, where, c, proved=all(p.result == "zero" for p in proof.values()))
                    for c, (lhs, rhs), proof in zip(comparisons, sides, proofs)]
         # Each backend's full ladder, only where it can still change that backend's answer: a part with a
@@ -70,6 +71,10 @@ class Engine:
                 full = self.prove(b, differences[i], where, budget=share)
                 full.seconds += proofs[i][b.name].seconds
                 proofs[i][b.name] = full
+        # A part no backend has proved has its whole search: the points are then the evidence, not a check.
+        for i, (c, (lhs, rhs)) in enumerate(zip(comparisons, sides)):
+            if samples[i].stopped and not any(p.result == "zero" for p in proofs[i].values()):
+                samples[i] = self.sample(lhs, rhs, where, c, whole=True)
         parts = [self._verdict(c.label, proof, found) for c, proof, found in zip(comparisons, proofs, samples)]
         return Outcome.of_parts(parts, what)
 
@@ -89,8 +94,10 @@ class Engine:
         return result
 
     def sample(self, lhs: list, rhs: list, where: list, comparison: Comparison,
-               proved: bool = False) -> sampling.SearchResult:
-        """Search for a counterexample; proved: every backend has reduced it to zero (fewer points, a check)."""
+               proved: bool = False, whole: bool = False) -> sampling.SearchResult:
+        """Search for a counterexample. proved: every backend has reduced it to zero, so that the sanity
+        samples are all its search has (a check on the backends); else the search stops at as many valid
+        points, a first look before the backends' full ladders, unless whole."""
         exprs, families = sampling.concretize(lhs + rhs + [c for c in where], self.table)
         n = len(lhs)
         values, conditions = exprs[:2 * n], exprs[2 * n:]
@@ -119,12 +126,14 @@ class Engine:
             return {"component": i, "lhs": numeric.show(values[0]), "rhs": numeric.show(values[1]),
                     "values": values, "dps": dps}
 
-        wanted = self.settings.sanity_samples if proved and self.backends else self.settings.samples
+        sanity = self.settings.sanity_samples
+        wanted = sanity if proved and self.backends else self.settings.samples
+        enough = None if whole or not self.backends or sanity >= wanted else sanity
         size = sampling.domain_size(declarations.values())
         needed = min(wanted, size) if size is not None else wanted
         special = sampling.singular_points(values + conditions, symbols)
         result = sampling.search(probe, declarations, samples=wanted, seed_value=self.seed,
-                                 special=special, shrink=self.settings.shrink)
+                                 special=special, shrink=self.settings.shrink, enough=enough)
         result.needed = needed
         result.rests_on_integral = integral
         if result.point is not None and not integral and not self._recheck(sides, result, tolerance):

@@ -31,9 +31,10 @@ class Settings:
 
     @property
     def sanity_samples(self) -> int:
-        """Valid sample points for a part every backend has already reduced to zero: they are a check on
-        the backends (a CAS that wrongly cancels a false claim meets a counterexample: a conflict), not the
-        evidence, and a false identity is false at almost every point."""
+        """Valid sample points for a part a backend has reduced to zero: they are a check on the backends
+        (a CAS that wrongly cancels a false claim meets a counterexample: a conflict), not the evidence, and
+        a false identity is false at almost every point. Every other part's search stops at as many before
+        the backends' full ladders (refutation first) and goes on to all its samples only if none proves it."""
         return max(1, self.samples // 5)
 
     @property

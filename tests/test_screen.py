@@ -2,6 +2,7 @@
 sides clearly agree in floating point, and hands every other point to mpmath."""
 
 from fractions import Fraction
+from pathlib import Path
 
 import sympy as sp
 from conftest import load_case_file
@@ -42,12 +43,17 @@ def test_false_claims_that_fool_double_precision_are_still_refuted():
     _check("double-precision.yaml")
 
 
-def test_a_part_every_backend_proved_is_sampled_as_a_check():
-    """Settings.sanity_samples points for a part every backend reduced to zero in the quick pass; the full
-    count otherwise (an integral is not evaluated in the quick pass)."""
+def test_a_part_a_backend_proved_is_sampled_as_a_check():
+    """Settings.sanity_samples points for a part a backend reduced to zero, in the quick pass or in its full
+    ladder (an integral is not evaluated in the quick pass: its search stops at as many before the ladders);
+    every sample for a part no backend proves (the binomial theorem for every n: numeric)."""
     problem, _ = load_case_file(HOSTILE / "double-precision.yaml")
     claims = {c.id: c for c in problem.claims}
+    identities, _ = load_case_file(Path(__file__).parent / "cases" / "identity.yaml")
+    binomial = next(c for c in identities.claims if c.id == "binomial-theorem")
     settings = Settings(samples=60, seed=0, timeout=60.0)
-    quick, integral = run_claims([claims["polynomial-true"], claims["integral-true"]], settings, jobs=1)
+    quick, integral, numeric = run_claims([claims["polynomial-true"], claims["integral-true"], binomial],
+                                          settings, jobs=1)
     assert quick["verdict"] == "proved" and quick["steps"][0]["valid_samples"] == settings.sanity_samples == 12
-    assert integral["verdict"] == "proved" and integral["steps"][0]["valid_samples"] == 60
+    assert integral["verdict"] == "proved" and integral["steps"][0]["valid_samples"] == 12
+    assert numeric["verdict"] == "numeric" and numeric["steps"][0]["valid_samples"] == 60

@@ -4,6 +4,7 @@ the verdict (or the verdicts allowed) it must get, run through the real loader a
 from pathlib import Path
 
 import pytest
+import sympy as sp
 from conftest import load_case_file
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -61,6 +62,34 @@ def test_domain_strategies_respect_hard_bounds():
     assert min(seen["r"]) > 0 and max(seen["r"]) > 100
     assert all(-1 <= v <= 1 for v in seen["w"])
     assert max(abs(v) for v in seen["n"]) > 5 and min(seen["m"]) >= 1
+
+
+def test_a_first_look_is_the_beginning_of_the_whole_search():
+    """Issue 11 item 2: search(enough=k) stops at k valid points, the first k of the whole search with the same
+    seed (the engine looks at them before the backends' full ladders, and a whole search meets them again);
+    a counterexample among them is found and shrunk as the whole search finds and shrinks it."""
+    x, y = sp.symbols("x y", real=True)
+    declarations = {x: Declaration("x"), y: Declaration("y", frozenset({"positive"}))}
+
+    def probe(tried, fails=lambda point: False):
+        def look(point):
+            tried.append(point)
+            return {"at": dict(point)} if fails(point) else True
+        return look
+
+    first, whole = [], []
+    look = sampling.search(probe(first), declarations, samples=60, seed_value=7, enough=12)
+    everything = sampling.search(probe(whole), declarations, samples=60, seed_value=7)
+    assert look.stopped and look.valid == 12 and len(first) == 12
+    assert not everything.stopped and everything.valid == 60 and whole[:12] == first
+    assert any(point[x] > 4 for point in first[7:]) and not any(point[x] > 4 for point in first[:7])
+
+    def fails(point):  # first met at the 8th point, then shrunk over points that agree: a shrink is never cut
+        return point[x] > 4
+    found = [sampling.search(probe([], fails), declarations, samples=60, seed_value=7, **extra)
+             for extra in ({"enough": 12}, {})]
+    assert found[0].point is not None and not found[0].stopped and found[0].point == found[1].point
+    assert found[0].valid > 12, "the shrink went on past `enough` points that agree"
 
 
 def test_complex_generic_functions_take_complex_values():

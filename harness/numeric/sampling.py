@@ -226,6 +226,10 @@ class _Found(Exception):
         self.point, self.info = point, info
 
 
+class _Enough(BaseException):
+    """Enough points agree: not an Exception, so that hypothesis stops at once instead of shrinking it."""
+
+
 @dataclass
 class SearchResult:
     valid: int
@@ -236,15 +240,18 @@ class SearchResult:
     counterexample: dict | None = None  # the point as the report shows it
     rests_on_integral: bool = False     # the values came from quadratures: a counterexample may be a missed peak
     examples: list = field(default_factory=list)  # the first valid points, for `claimcheck explain`
+    stopped: bool = False  # it stopped at `enough` valid points: a search of all its samples may go on
 
 
 def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: bool = True,
-           special=None) -> SearchResult:
+           special=None, enough: int | None = None) -> SearchResult:
     """Look for a point where probe(point) returns a failure.
 
     probe returns None (invalid point: rejected), True (agrees) or a truthy
     non-True object describing a confirmed failure. Deterministic for a seed.
     special: symbol -> singular points to sample near.
+    enough: stop once that many valid points agree. The points tried are the first ones of the whole
+    search of `samples` (the same seed), so that a later whole search meets them again first.
     """
     symbols = list(declarations)
     special = special or {}
@@ -258,10 +265,13 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
         if outcome is None:
             reject()
         if outcome is not True:
+            counted["found"] = True
             raise _Found(point, outcome)
         counted["valid"] += 1
         if len(examples) < EXAMPLES:
             examples.append(point)
+        if enough is not None and counted["valid"] >= enough and "found" not in counted:  # never cut a shrink
+            raise _Enough
 
     runner = settings(max_examples=max(1, samples), database=None, deadline=None, derandomize=False,
                       suppress_health_check=list(HealthCheck), verbosity=Verbosity.quiet,
@@ -271,6 +281,8 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
         runner()
     except _Found as found:
         return SearchResult(counted["valid"], found.point, found.info, examples=examples)
+    except _Enough:
+        return SearchResult(counted["valid"], examples=examples, stopped=True)
     except HypothesisException as exc:  # Unsatisfiable: nothing valid at all
         return SearchResult(counted["valid"], error=type(exc).__name__, examples=examples)
     return SearchResult(counted["valid"], examples=examples)
