@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import time
 import zlib
+from collections.abc import Callable
 from typing import Any
 
 import sympy as sp
@@ -57,9 +58,10 @@ class Engine:
         sides = [([self.jet(l) for l, _ in c.pairs], [self.jet(r) for _, r in c.pairs]) for c in comparisons]
         differences = [[l - r for l, r in zip(lhs, rhs)] for lhs, rhs in sides]
         proofs = [{b.name: self.prove(b, d, where, quick=True) for b in self.backends} for d in differences]
+        searches = [self.sampler(lhs, rhs, where, c) for c, (lhs, rhs) in zip(comparisons, sides)]
         # Refutation first: the first points of each part's search come before any long symbolic work.
-        samples = [self.sample(lhs, rhs, where, c, proved=all(p.result == "zero" for p in proof.values()))
-                   for c, (lhs, rhs), proof in zip(comparisons, sides, proofs)]
+        samples = [search(proved=all(p.result == "zero" for p in proof.values()))
+                   for search, proof in zip(searches, proofs)]
         # Each backend's full ladder, only where it can still change that backend's answer: a part with a
         # confirmed counterexample is refuted (the quick pass above has already looked for a conflict).
         for b in self.backends:
@@ -72,9 +74,9 @@ class Engine:
                 full.seconds += proofs[i][b.name].seconds
                 proofs[i][b.name] = full
         # A part no backend has proved has its whole search: the points are then the evidence, not a check.
-        for i, (c, (lhs, rhs)) in enumerate(zip(comparisons, sides)):
+        for i, search in enumerate(searches):
             if samples[i].stopped and not any(p.result == "zero" for p in proofs[i].values()):
-                samples[i] = self.sample(lhs, rhs, where, c, whole=True)
+                samples[i] = search(whole=True)
         parts = [self._verdict(c.label, proof, found) for c, proof, found in zip(comparisons, proofs, samples)]
         return Outcome.of_parts(parts, what)
 
@@ -93,11 +95,12 @@ class Engine:
         self.spent[backend.name] += result.seconds
         return result
 
-    def sample(self, lhs: list, rhs: list, where: list, comparison: Comparison,
-               proved: bool = False, whole: bool = False) -> sampling.SearchResult:
-        """Search for a counterexample. proved: every backend has reduced it to zero, so that the sanity
-        samples are all its search has (a check on the backends); else the search stops at as many valid
-        points, a first look before the backends' full ladders, unless whole."""
+    def sampler(self, lhs: list, rhs: list, where: list,
+                comparison: Comparison) -> Callable[..., sampling.SearchResult]:
+        """The search for a counterexample to one part, set up once: search(proved=False, whole=False).
+        proved: every backend has reduced it to zero, so that the sanity samples are all the search has (a
+        check on the backends); else it stops at as many valid points, a first look before the backends'
+        full ladders, unless whole. A point is judged once (a whole search meets the first look's again)."""
         exprs, families = sampling.concretize(lhs + rhs + [c for c in where], self.table)
         n = len(lhs)
         values, conditions = exprs[:2 * n], exprs[2 * n:]
@@ -105,42 +108,35 @@ class Engine:
         symbols = list(declarations)
         sides = numeric.Sides(list(zip(values[:n], values[n:])), symbols)
         condition_check = numeric.Conditions(conditions, symbols)
-        # A quadrature at hundreds of digits is slow, and its noise is its own tolerance, not the precision's.
         integral = any(v.has(sp.Integral) for v in values)
-        max_dps = 2 * numeric.CONFIRM_DPS if integral else numeric.MAX_DPS
         tolerance = (numeric.REL_TOL, 0)  # no absolute floor: rounding is measured against the terms of each side
-        screen = Screen(sides, tolerance[0])
+        probe = _probe(sides, condition_check, tolerance, integral)
+        judged: dict = {}
 
-        def probe(point):
-            if not condition_check.hold(point):
-                return None
-            if screen(point):  # clear agreement in double precision; anything else is mpmath's to judge
-                return True
-            try:  # a disagreement counts only once its digits are stable as the precision rises
-                verdict = numeric.judge(sides, point, *tolerance, max_dps=max_dps)
-            except numeric.InvalidPoint:
-                return None
-            if verdict is None or verdict is True:
-                return verdict  # None: the digits never settled, not a counterexample and not a valid sample
-            i, values, dps = verdict
-            return {"component": i, "lhs": numeric.show(values[0]), "rhs": numeric.show(values[1]),
-                    "values": values, "dps": dps}
+        def remembered(point):
+            key = tuple(point.items())
+            if key not in judged:
+                judged[key] = probe(point)
+            return judged[key]
 
-        sanity = self.settings.sanity_samples
-        wanted = sanity if proved and self.backends else self.settings.samples
-        enough = None if whole or not self.backends or sanity >= wanted else sanity
         size = sampling.domain_size(declarations.values())
-        needed = min(wanted, size) if size is not None else wanted
         special = sampling.singular_points(values + conditions, symbols)
-        result = sampling.search(probe, declarations, samples=wanted, seed_value=self.seed,
-                                 special=special, shrink=self.settings.shrink, enough=enough)
-        result.needed = needed
-        result.rests_on_integral = integral
-        if result.point is not None and not integral and not self._recheck(sides, result, tolerance):
-            result.point, result.info = None, None  # a shrunk point whose digits did not survive 200 digits
-        if result.point is not None:
-            result.counterexample = self._counterexample(result, families, len(comparison.pairs))
-        return result
+
+        def search(proved: bool = False, whole: bool = False) -> sampling.SearchResult:
+            sanity = self.settings.sanity_samples
+            wanted = sanity if proved and self.backends else self.settings.samples
+            enough = None if whole or not self.backends or sanity >= wanted else sanity
+            result = sampling.search(remembered, declarations, samples=wanted, seed_value=self.seed,
+                                     special=special, shrink=self.settings.shrink, enough=enough)
+            result.needed = min(wanted, size) if size is not None else wanted
+            result.rests_on_integral = integral
+            if result.point is not None and not integral and not self._recheck(sides, result, tolerance):
+                result.point, result.info = None, None  # a shrunk point whose digits did not survive 200 digits
+            if result.point is not None:
+                result.counterexample = self._counterexample(result, families, len(comparison.pairs))
+            return result
+
+        return search
 
     @staticmethod
     def _recheck(sides, result, tolerance):
@@ -283,6 +279,32 @@ class Engine:
             part.verdict, part.detail = Verdict.REFUTED, "zero at every sample point"
             part.counterexample = {"point": {}, "lhs": "0", "rhs": "nonzero"}
         return part
+
+
+def _probe(sides, condition_check, tolerance, integral):
+    """What sampling.search asks at a point: None (not a valid point), True (the sides agree) or the
+    confirmed disagreement."""
+    rel_tol, abs_tol = tolerance
+    screen = Screen(sides, rel_tol)
+    # A quadrature at hundreds of digits is slow, and its noise is its own tolerance, not the precision's.
+    max_dps = 2 * numeric.CONFIRM_DPS if integral else numeric.MAX_DPS
+
+    def probe(point):
+        if not condition_check.hold(point):
+            return None
+        if screen(point):  # clear agreement in double precision; anything else is mpmath's to judge
+            return True
+        try:  # a disagreement counts only once its digits are stable as the precision rises
+            verdict = numeric.judge(sides, point, rel_tol, abs_tol, max_dps=max_dps)
+        except numeric.InvalidPoint:
+            return None
+        if verdict is None or verdict is True:
+            return verdict  # None: the digits never settled, not a counterexample and not a valid sample
+        i, values, dps = verdict
+        return {"component": i, "lhs": numeric.show(values[0]), "rhs": numeric.show(values[1]),
+                "values": values, "dps": dps}
+
+    return probe
 
 
 def _shown(point):

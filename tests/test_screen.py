@@ -10,7 +10,7 @@ from test_soundness_sampling import HOSTILE, _check
 
 from harness.numeric import evaluation
 from harness.numeric.screen import Screen
-from harness.runner import run_claims
+from harness.runner import check_claim, run_claims
 from harness.settings import Settings
 
 x, y, a = sp.symbols("x y a", real=True)
@@ -57,3 +57,26 @@ def test_a_part_a_backend_proved_is_sampled_as_a_check():
     assert quick["verdict"] == "proved" and quick["steps"][0]["valid_samples"] == settings.sanity_samples == 12
     assert integral["verdict"] == "proved" and integral["steps"][0]["valid_samples"] == 12
     assert numeric["verdict"] == "numeric" and numeric["steps"][0]["valid_samples"] == 60
+
+
+def test_a_whole_search_judges_no_point_twice(monkeypatch):
+    """The whole search of a part no backend proves begins with the points of its first look: each point
+    is judged once (a sum evaluated at n up to 1000 is not evaluated again)."""
+    from harness import engine
+    judged = []
+    build = engine._probe
+
+    def counting(*args):
+        probe = build(*args)
+
+        def counted(point):
+            judged.append(tuple(point.items()))
+            return probe(point)
+        return counted
+
+    monkeypatch.setattr(engine, "_probe", counting)
+    identities, _ = load_case_file(Path(__file__).parent / "cases" / "identity.yaml")
+    binomial = next(c for c in identities.claims if c.id == "binomial-theorem")
+    outcome = check_claim(binomial.parse(), Settings(samples=60, seed=0, timeout=20.0, backends=("sympy",)))
+    assert outcome.verdict == "numeric" and outcome.parts[0].valid_samples == 60
+    assert len(judged) == len(set(judged)) > Settings(samples=60).sanity_samples
