@@ -1,6 +1,7 @@
 """Issue 10, the numeric half of soundness: hostile specs under tests/hostile/sampling/, each claim with
 the verdict (or the verdicts allowed) it must get, run through the real loader and runner."""
 
+from fractions import Fraction
 from pathlib import Path
 
 import pytest
@@ -90,6 +91,16 @@ def test_a_first_look_is_the_beginning_of_the_whole_search():
              for extra in ({"enough": 12}, {})]
     assert found[0].point is not None and not found[0].stopped and found[0].point == found[1].point
     assert found[0].valid > 12, "the shrink went on past `enough` points that agree"
+
+
+def test_a_strategy_is_built_once_per_declaration():
+    """Issue 11 item 3: declarations alike but for their names (a generic function's coefficients) share one
+    strategy, built and validated once; another flag or range or singular point is another strategy."""
+    same = sampling.strategy_for(Declaration("a"))
+    assert sampling.strategy_for(Declaration("b")) is same
+    assert all(sampling.strategy_for(other) is not same for other in (
+        Declaration("a", frozenset({"positive"})), Declaration("a", range=(-1.0, 1.0))))
+    assert sampling.strategy_for(Declaration("a"), [Fraction(1)]) is not same
 
 
 def test_complex_generic_functions_take_complex_values():

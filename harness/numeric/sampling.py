@@ -8,6 +8,7 @@ claim "for every f" is tested on many different concrete f.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -97,6 +98,14 @@ def integer_strategy(declaration: Declaration):
 def strategy_for(declaration: Declaration, special=()):
     """The one strategy a declaration maps to: mostly its sampling range (simple values first, for
     shrinking), a fifth over the whole domain on a log scale, and points near the singular points."""
+    return _strategy(declaration.flags, declaration.range, tuple(special))
+
+
+@functools.lru_cache(maxsize=1024)
+def _strategy(flags, range_, special):
+    """Built once per distinct declaration (its name plays no part): a strategy is an immutable value that
+    hypothesis validates once, and a claim's generic functions alone have dozens of coefficients alike."""
+    declaration = Declaration("_", flags, range_)
     lo, hi = declaration.sampling_range
     domain = declaration.domain
     if domain == "integer":
