@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import heapq
-from itertools import count
 from fractions import Fraction
+from itertools import count
 
 import mpmath
 import sympy as sp
