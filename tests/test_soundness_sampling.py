@@ -93,6 +93,26 @@ def test_a_first_look_is_the_beginning_of_the_whole_search():
     assert found[0].valid > 12, "the shrink went on past `enough` points that agree"
 
 
+def test_the_points_of_a_seed_do_not_depend_on_the_modules_loaded(tmp_path, monkeypatch):
+    """Issue 12: the same seed gives the same points in every process (a Dask worker imports other modules of
+    the harness than `claimcheck run`). hypothesis would otherwise mix in the literal constants of every local
+    module loaded (here one full of integers the grid of the reals could draw)."""
+    x, y = sp.symbols("x y", real=True)
+    declarations = {x: Declaration("x"), y: Declaration("y", frozenset({"positive"}))}
+
+    def points():
+        tried = []
+        sampling.search(lambda point: tried.append(point) or True, declarations, samples=60, seed_value=3)
+        return tried
+
+    before = points()
+    (tmp_path / "constants_elsewhere.py").write_text(
+        "NUMBERS = [" + ", ".join(str(k) for k in range(-49_000, 49_000, 977)) + "]\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    __import__("constants_elsewhere")
+    assert points() == before
+
+
 def test_a_strategy_is_built_once_per_declaration():
     """Issue 11 item 3: declarations alike but for their names (a generic function's coefficients) share one
     strategy, built and validated once; another flag or range or singular point is another strategy."""

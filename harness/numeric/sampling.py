@@ -22,6 +22,27 @@ from hypothesis.errors import HypothesisException
 
 from harness.language.symbols import Declaration
 
+
+
+def _points_from_the_seed_alone():
+    """The same seed must give the same points in every process. hypothesis (from 6.131) also draws, now
+    and then, the literal constants of the "local" modules loaded when a search starts: ours when
+    installed editable (not from site-packages), and whatever else the process imported. So a Dask
+    worker, which never imports harness.cli, drew other points than `claimcheck run` for the same claim
+    and seed (and shrank a counterexample to another point), and any edit of a number in the harness
+    moved the points of every claim. Its own table of constants (fixed per version) stays."""
+    try:
+        from hypothesis.internal.conjecture import providers
+        from hypothesis.internal.constants_ast import Constants
+    except ImportError:  # a hypothesis older than the feature
+        return
+    none = Constants()
+    providers._get_local_constants = lambda: none
+    providers.CONSTANTS_CACHE.cache.clear()  # pools a search made before this, with the local constants
+
+
+_points_from_the_seed_alone()
+
 EXAMPLES = 3   # valid points a search keeps, to show what was tried
 GRID = 10_000  # reals are drawn on a grid of 1e-4: no subnormal trouble, exact in decimal
 # Values a counterexample shrinks to first, so that it reads "a = 1, b = 2", not "a = 0.0001".
