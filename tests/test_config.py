@@ -5,6 +5,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -119,7 +120,22 @@ def test_nothing_is_written_to_the_current_folder_but_what_was_asked(tmp_path):
                           str(tmp_path / "cache"), *extra, cwd=work)
         assert done.returncode == 0, done.stderr
         assert list(work.iterdir()) == []
-    assert (tmp_path / "cache" / "hypothesis").is_dir()
+    # What hypothesis would write (it writes nothing now: no example database, no cache of the constants of
+    # the modules loaded, which the sampler turns off) goes under the verdict cache, or a temporary folder.
+    from hypothesis.configuration import storage_directory
+
+    from harness.cli import _hypothesis_home
+
+    def storage():
+        where = storage_directory("examples")
+        return Path(getattr(where, "path", where))  # a StorageDirectory in recent versions, a Path before
+
+    class Cache:
+        directory = tmp_path / "cache"
+    with _hypothesis_home(Cache()):
+        assert storage().is_relative_to(tmp_path / "cache" / "hypothesis")
+    with _hypothesis_home(None):
+        assert storage().is_relative_to(tempfile.gettempdir()) and not storage().is_relative_to(tmp_path)
 
 
 def test_several_patterns_select_claims_matching_any(project):
