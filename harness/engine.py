@@ -28,6 +28,7 @@ from harness.settings import Settings, backend_title
 QUICK_SECONDS = 2.0  # per part and backend, in the first, cheap pass
 WALL_SHARE = 0.85   # symbolic work must end within this share of --timeout, in wall time: on a slow machine a
                     # claim then ends with what sampling found, instead of being cut by the runner's timeout
+RECHECKED = 4  # the last points of a shrink rechecked before the first counterexample found (_rechecked_first)
 
 
 class Engine:
@@ -130,8 +131,9 @@ class Engine:
                                      special=special, shrink=self.settings.shrink, enough=enough)
             result.needed = min(wanted, size) if size is not None else wanted
             result.rests_on_integral = integral
-            if result.point is not None and not integral and not self._recheck(sides, result, tolerance):
-                result.point, result.info = None, None  # a shrunk point whose digits did not survive 200 digits
+            if result.point is not None and not integral:  # the first whose digits survive 200 digits, or none
+                result.point, result.info = next(((point, info) for point, info in _rechecked_first(result.failures)
+                                                  if self._recheck(sides, point, info, tolerance)), (None, None))
             if result.point is not None:
                 result.counterexample = self._counterexample(result, families, len(comparison.pairs))
             return result
@@ -139,19 +141,19 @@ class Engine:
         return search
 
     @staticmethod
-    def _recheck(sides, result, tolerance):
-        """The final counterexample once more, far above the precision it settled at: a cancellation deeper
-        than the precisions compared inside one term may still look stable at both."""
-        i, previous = result.info["component"], result.info["values"]
+    def _recheck(sides, point, info, tolerance):
+        """A counterexample once more, far above the precision it settled at: a cancellation deeper than the
+        precisions compared inside one term may still look stable at both."""
+        i, previous = info["component"], info["values"]
         try:
-            values = sides(result.point, max(4 * numeric.CONFIRM_DPS, 2 * result.info["dps"]))[i]
+            values = sides(point, max(4 * numeric.CONFIRM_DPS, 2 * info["dps"]))[i]
         except numeric.InvalidPoint:
             return False
         if not (numeric.agreement(*values, *tolerance) == "disagree" and numeric.settled(values, previous)):
             return False
         # Last, the difference by SymPy's own adaptive precision: mpmath may compute an exact zero as 0 at every
         # precision tried, through a cancellation deeper than all of them (a generic function's exp term at t = 1000).
-        certified = sides.certified_difference(i, result.point)
+        certified = sides.certified_difference(i, point)
         if certified is NotImplemented:
             return True
         return certified is not None and abs(certified) > tolerance[0] * max(abs(values[0]), abs(values[1]))
@@ -279,6 +281,15 @@ class Engine:
             part.verdict, part.detail = Verdict.REFUTED, "zero at every sample point"
             part.counterexample = {"point": {}, "lhs": "0", "rhs": "nonzero"}
         return part
+
+
+def _rechecked_first(failures):
+    """The failures a search met, in the order they are rechecked: the shrunk counterexample, the last few points
+    the shrink went through, then the first one found. A shrink may end on a point simpler than it is sound
+    (an exact cancellation inside a term at small integers), where the disagreement, real elsewhere, cannot
+    be certified: the claim is then refuted at the last point that can be, not left inconclusive."""
+    last = failures[::-1][:RECHECKED]
+    return last + [failure for failure in failures[:1] if failure not in last]
 
 
 def _probe(sides, condition_check, tolerance, integral):

@@ -113,6 +113,41 @@ def test_the_points_of_a_seed_do_not_depend_on_the_modules_loaded(tmp_path, monk
     assert points() == before
 
 
+def test_a_shrunk_counterexample_that_fails_its_recheck_gives_way_to_one_met_before(monkeypatch):
+    """Issue 12: a shrink may end on a point whose disagreement cannot be certified at 200 digits; the claim is
+    then refuted at the last point met before it that can be (here the recheck is made to refuse the shrunk
+    point), not left inconclusive with "only k valid samples"."""
+    from harness import engine
+    from harness.language.spec import build_problem
+
+    spec = {"source": {"document": "tests", "chapter": 0, "problem": "recheck", "page": 1},
+            "symbols": {"x": "real"},
+            "claims": [{"id": "beyond-two", "kind": "identity", "text": "|x - 2| = 2 - x (false for x > 2)",
+                        "lhs": "Abs(x - 2)", "rhs": "2 - x"}]}
+    settings = Settings(samples=40, seed=0, backends=("sympy",))
+
+    def counterexample():
+        (claim,) = build_problem(spec, "recheck.yaml").claims
+        (result,) = run_claims([claim], settings, jobs=1)
+        assert result["verdict"] == "refuted", result["detail"]
+        return result["counterexample"]["point"]
+
+    shrunk = counterexample()
+    recheck, refused = engine.Engine._recheck, []
+
+    def refusing_the_shrunk_one(sides, point, info, tolerance):
+        if {s.name: v for s, v in point.items()} == {name: Fraction(v) for name, v in shrunk.items()}:
+            refused.append(point)
+            return False
+        return recheck(sides, point, info, tolerance)
+    monkeypatch.setattr(engine.Engine, "_recheck", staticmethod(refusing_the_shrunk_one))
+    other = counterexample()
+    assert other != shrunk
+    assert Fraction(other["x"]) > 2  # a true counterexample
+    assert engine._rechecked_first([(1, "a"), (2, "b"), (3, "c"), (4, "d"), (5, "e"), (6, "f")]) == [
+        (6, "f"), (5, "e"), (4, "d"), (3, "c"), (1, "a")]
+
+
 def test_a_strategy_is_built_once_per_declaration():
     """Issue 11 item 3: declarations alike but for their names (a generic function's coefficients) share one
     strategy, built and validated once; another flag or range or singular point is another strategy."""

@@ -271,6 +271,7 @@ class SearchResult:
     rests_on_integral: bool = False     # the values came from quadratures: a counterexample may be a missed peak
     examples: list = field(default_factory=list)  # the first valid points, for `claimcheck explain`
     stopped: bool = False  # it stopped at `enough` valid points: a search of all its samples may go on
+    failures: list = field(default_factory=list)  # (point, info) of each failure met, the first found to the shrunk
 
 
 def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: bool = True,
@@ -287,7 +288,7 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
     special = special or {}
     strategy = (st.tuples(*[strategy_for(declarations[s], special.get(s, ())) for s in symbols])
                 if symbols else st.just(()))
-    counted, examples = {"valid": 0}, []
+    counted, examples, failures = {"valid": 0}, [], []
 
     def check(values):
         point = dict(zip(symbols, values))
@@ -295,12 +296,13 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
         if outcome is None:
             reject()
         if outcome is not True:
-            counted["found"] = True
+            if not failures or failures[-1][0] != point:  # hypothesis runs the shrunk one once more at the end
+                failures.append((point, outcome))
             raise _Found(point, outcome)
         counted["valid"] += 1
         if len(examples) < EXAMPLES:
             examples.append(point)
-        if enough is not None and counted["valid"] >= enough and "found" not in counted:  # never cut a shrink
+        if enough is not None and counted["valid"] >= enough and not failures:  # never cut a shrink
             raise _Enough
 
     runner = settings(max_examples=max(1, samples), database=None, deadline=None, derandomize=False,
@@ -310,7 +312,7 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
     try:
         runner()
     except _Found as found:
-        return SearchResult(counted["valid"], found.point, found.info, examples=examples)
+        return SearchResult(counted["valid"], found.point, found.info, examples=examples, failures=failures)
     except _Enough:
         return SearchResult(counted["valid"], examples=examples, stopped=True)
     except HypothesisException as exc:  # Unsatisfiable: nothing valid at all
