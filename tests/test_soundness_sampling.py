@@ -111,6 +111,10 @@ def test_the_points_of_a_seed_do_not_depend_on_the_modules_loaded(tmp_path, monk
     monkeypatch.syspath_prepend(str(tmp_path))
     __import__("constants_elsewhere")
     assert points() == before
+    # Turned off for our searches only: the hypothesis tests of a project beside the plugin keep them.
+    from hypothesis.internal.conjecture import providers
+    if hasattr(providers, "_get_local_constants"):  # hypothesis >= 6.131
+        assert -49_000 in providers._get_local_constants().integers
 
 
 def test_a_shrunk_counterexample_that_fails_its_recheck_gives_way_to_one_met_before(monkeypatch):

@@ -8,6 +8,7 @@ claim "for every f" is tested on many different concrete f.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import math
 from dataclasses import dataclass, field
@@ -22,26 +23,33 @@ from hypothesis.errors import HypothesisException
 
 from harness.language.symbols import Declaration
 
+try:  # hypothesis >= 6.131 draws, now and then, the literal constants of the "local" modules a process has loaded
+    from hypothesis.internal.conjecture import providers as _providers
+    from hypothesis.internal.constants_ast import Constants as _Constants
+except ImportError:  # an older hypothesis
+    _providers = None
 
 
+@contextlib.contextmanager
 def _points_from_the_seed_alone():
-    """The same seed must give the same points in every process. hypothesis (from 6.131) also draws, now
-    and then, the literal constants of the "local" modules loaded when a search starts: ours when
-    installed editable (not from site-packages), and whatever else the process imported. So a Dask
-    worker, which never imports harness.cli, drew other points than `claimcheck run` for the same claim
-    and seed (and shrank a counterexample to another point), and any edit of a number in the harness
-    moved the points of every claim. Its own table of constants (fixed per version) stays."""
-    try:
-        from hypothesis.internal.conjecture import providers
-        from hypothesis.internal.constants_ast import Constants
-    except ImportError:  # a hypothesis older than the feature
+    """The same seed must give the same points in every process. hypothesis also draws the constants of the
+    local modules loaded when a search starts: ours when installed editable (not from site-packages), and
+    whatever else the process imported. So a Dask worker, which imports other modules of the harness than
+    `claimcheck run`, drew other points for the same claim and seed (and shrank a counterexample to another
+    point), and an edit of any number in the harness moved the points of every claim. Turned off during
+    our searches only, so that a project's own hypothesis tests beside the pytest plugin keep them."""
+    if _providers is None:
+        yield
         return
-    none = Constants()
-    providers._get_local_constants = lambda: none
-    providers.CONSTANTS_CACHE.cache.clear()  # pools a search made before this, with the local constants
+    kept, none = _providers._get_local_constants, _Constants()
+    _providers._get_local_constants = lambda: none
+    _providers.CONSTANTS_CACHE.cache.clear()  # its pools hold the constants of whoever drew before
+    try:
+        yield
+    finally:
+        _providers._get_local_constants = kept
+        _providers.CONSTANTS_CACHE.cache.clear()
 
-
-_points_from_the_seed_alone()
 
 EXAMPLES = 3   # valid points a search keeps, to show what was tried
 GRID = 10_000  # reals are drawn on a grid of 1e-4: no subnormal trouble, exact in decimal
@@ -310,7 +318,8 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
                       phases=(Phase.generate, Phase.shrink) if shrink else (Phase.generate,), report_multiple_bugs=False, print_blob=False)(
         seed(seed_value)(given(strategy)(check)))
     try:
-        runner()
+        with _points_from_the_seed_alone():
+            runner()
     except _Found as found:
         return SearchResult(counted["valid"], found.point, found.info, examples=examples, failures=failures)
     except _Enough:
