@@ -25,9 +25,11 @@ from harness.language.symbols import Declaration
 
 try:  # hypothesis >= 6.131 draws, now and then, the literal constants of the "local" modules a process has loaded
     from hypothesis.internal.conjecture import providers as _providers
-    from hypothesis.internal.constants_ast import Constants as _Constants
+    from hypothesis.internal.constants_ast import Constants
 except ImportError:  # an older hypothesis
     _providers = None
+else:  # none for our searches, and our own cache of the constants allowed per kind of draw (its own holds them)
+    _NO_CONSTANTS, _POOLS = Constants(), type(_providers.CONSTANTS_CACHE)(1024)
 
 
 @contextlib.contextmanager
@@ -41,14 +43,12 @@ def _points_from_the_seed_alone():
     if _providers is None:
         yield
         return
-    kept, none = _providers._get_local_constants, _Constants()
-    _providers._get_local_constants = lambda: none
-    _providers.CONSTANTS_CACHE.cache.clear()  # its pools hold the constants of whoever drew before
+    kept = _providers._get_local_constants, _providers.CONSTANTS_CACHE
+    _providers._get_local_constants, _providers.CONSTANTS_CACHE = (lambda: _NO_CONSTANTS), _POOLS
     try:
         yield
     finally:
-        _providers._get_local_constants = kept
-        _providers.CONSTANTS_CACHE.cache.clear()
+        _providers._get_local_constants, _providers.CONSTANTS_CACHE = kept
 
 
 EXAMPLES = 3   # valid points a search keeps, to show what was tried
