@@ -137,16 +137,15 @@ def test_a_shrunk_counterexample_that_fails_its_recheck_gives_way_to_one_met_bef
         return result["counterexample"]["point"]
 
     shrunk = counterexample()
-    recheck, refused = engine.Engine._recheck, []
+    recheck = engine.Engine._recheck
 
     def refusing_the_shrunk_one(sides, point, info, tolerance):
         if {s.name: v for s, v in point.items()} == {name: Fraction(v) for name, v in shrunk.items()}:
-            refused.append(point)
             return False
         return recheck(sides, point, info, tolerance)
     monkeypatch.setattr(engine.Engine, "_recheck", staticmethod(refusing_the_shrunk_one))
     other = counterexample()
-    assert other != shrunk
+    assert other != shrunk  # the refusal reached the claim's worker (it is forked: nothing comes back but its record)
     assert Fraction(other["x"]) > 2  # a true counterexample
     assert engine._rechecked_first([(1, "a"), (2, "b"), (3, "c"), (4, "d"), (5, "e"), (6, "f")]) == [
         (6, "f"), (5, "e"), (4, "d"), (3, "c"), (1, "a")]
