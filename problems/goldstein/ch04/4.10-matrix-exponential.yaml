@@ -60,12 +60,10 @@ claims:
       Checked with commuting scalars b, c in place of the commuting matrices B, C (the binomial expansion uses only
       BC = CB), for integer k from 0 to 8. The steps run from (B + C)^k/k! to the k-th order term of e^B e^C.
       The first step (the binomial theorem for a symbolic k) stays numeric: neither backend evaluates the sum in
-      closed form (Maxima leaves 'sum(...) - (b + c)^k). Its "100 samples agree" is weak evidence: because of a
-      harness bug, the numeric fallback substitutes the integer k as a Float, and evalf of a Sum with upper limit k
-      and factorial(k - j) in the summand then fails ("gamma function pole") at every k >= 1, so only the points with
-      k = 0 are valid (a mutated sum, with factorial(j + 1), also stays numeric). kth-order-binomial-k2 and
-      kth-order-binomial-k5 check the same chain at fixed k, where both backends prove it. The second step both
-      backends prove for symbolic k.
+      closed form (Maxima leaves 'sum(...) - (b + c)^k); its 100 samples take k from 0 to 8 (the numeric fallback
+      substitutes the exact integer k, so that the Sum's upper limit and factorial(k - j) are evaluated as written).
+      kth-order-binomial-k2 and kth-order-binomial-k5 check the same chain at fixed k, where both backends prove it.
+      The second step both backends prove for symbolic k.
     steps:
       - "(b + c)**k/factorial(k)"
       - "1/factorial(k)*Sum(factorial(k)/(factorial(k - j)*factorial(j))*b**(k - j)*c**j, (j, 0, k))"
