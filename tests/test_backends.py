@@ -35,7 +35,7 @@ def fake_maxima(monkeypatch, tmp_path):
 @needs_maxima
 def test_a_crash_a_hang_or_garbage_costs_that_claim_only(fake_maxima):
     claims = load_problem(HERE / "runs" / "maxima-failures.yaml").claims
-    settings = Settings(samples=20, timeout=40.0)
+    settings = Settings(samples=20, timeout=20.0)  # Maxima's budget, 7 s, is what the hang may cost
     results = {r["id"].split("/")[1]: r for r in run_claims(claims, settings, jobs=1)}
     for name, trace in (("crash", "exited"), ("hang", "timeout"), ("garbage", "garbage")):
         failed, after = results[name], results[f"after-{name}"]

@@ -22,6 +22,7 @@ from harness.settings import Settings
 
 HOSTILE = Path(__file__).parent / "hostile" / "names"
 BACKEND_NAMES = [name for name, backend in BACKENDS.items() if backend.available()]
+LADDER_BUDGET = 20.0  # seconds of a backend's ladder on a false claim, alone
 
 
 def _failures(filename, backend):
@@ -37,12 +38,21 @@ def _failures(filename, backend):
             ok = result["verdict"] == expected
         if not ok:
             failures.append(f"{claim.id}: {result['verdict']}, expected {expected} ({result['detail']})")
-        if expected != "proved":  # a false claim: the backend alone must not reduce it to 0
+        # A false claim: the backend alone must not reduce it to 0 (asked here unless the run gave it its ladder).
+        if expected != "proved" and not _spent_the_budget(result, LADDER_BUDGET):
             difference = claim.fields["lhs"] - claim.fields["rhs"]
-            symbolic = BACKENDS[backend].prove(difference, claim.where, budget=20.0, per_strategy=5.0)
+            symbolic = BACKENDS[backend].prove(difference, claim.where, budget=LADDER_BUDGET, per_strategy=5.0)
             if symbolic.result == "zero":
                 failures.append(f"{claim.id}: {backend} proves it ({symbolic.strategy})")
     return failures
+
+
+def _spent_the_budget(result, seconds):
+    """The run gave the backend at least `seconds` of its ladder on every part (its full ladder: a counterexample
+    that rests on a quadrature is not taken as final) and it reduced none to 0: that is the backend alone leaving
+    the claim unproved, and asking its ladder again would cost as much once more."""
+    symbolic = [info for step in result.get("steps") or [result] for info in step.get("symbolic") or ()]
+    return bool(symbolic) and all(info["result"] != "zero" and info["seconds"] >= seconds for info in symbolic)
 
 
 def _parser(symbols):
