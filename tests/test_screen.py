@@ -51,7 +51,7 @@ def test_a_part_a_backend_proved_is_sampled_as_a_check():
     claims = {c.id: c for c in problem.claims}
     identities, _ = load_case_file(Path(__file__).parent / "cases" / "identity.yaml")
     binomial = next(c for c in identities.claims if c.id == "binomial-theorem")
-    settings = Settings(samples=60, seed=0, timeout=60.0)
+    settings = Settings(samples=60, seed=0, timeout=30.0)  # the binomial theorem spends each backend's budget
     quick, integral, numeric = run_claims([claims["polynomial-true"], claims["integral-true"], binomial],
                                           settings, jobs=1)
     assert quick["verdict"] == "proved" and quick["steps"][0]["valid_samples"] == settings.sanity_samples == 12

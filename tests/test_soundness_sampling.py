@@ -202,6 +202,31 @@ def test_a_side_that_lost_its_digits_inside_a_term_is_no_counterexample():
     _check("cancellation-in-a-term.yaml")
 
 
+def test_a_cancellation_inside_a_term_of_a_matrix_exponential_is_no_counterexample():
+    """Issue 12, found by the 10x synthetic library: the true e^(CBC^-1) = C e^B C^-1 (B = (a b; b a)) was refuted at
+    a = 1, b = -10^6, p = q = r = 1, s = 0. There entry (0, 0) of C e^B C^-1 is e^(a+b), a sum of two entries of e^B
+    of size e^(10^6) inside one term of the side (a product): mpmath computes it as 0 at every precision (and both
+    sides' digits settle), so only SymPy's own adaptive precision can tell that it is not a number."""
+    from harness.engine import Engine
+    from harness.language.parser import ExpressionParser
+    from harness.language.symbols import SymbolTable
+    from harness.numeric import evaluation as numeric
+    names = "a b p q r s"
+    parser = ExpressionParser(SymbolTable.build({n: "real" for n in names.split()}, [], file="test"))
+    B, C = "Matrix([[a, b], [b, a]])", "Matrix([[p, q], [r, s]])"
+    lhs, rhs = parser.expression(f"exp({C}*{B}*inv({C}))"), parser.expression(f"{C}*exp({B})*inv({C})")
+    symbols = sorted(lhs.free_symbols | rhs.free_symbols, key=lambda x: x.name)
+    sides = numeric.Sides(list(zip(lhs, rhs)), symbols)
+    point = dict(zip(symbols, (1, -10 ** 6, 1, 1, 1, 0)))
+    verdict = numeric.judge(sides, point)
+    assert verdict is not True and verdict is not None  # what mpmath alone concludes: entry 0 "disagrees"
+    i, values, dps = verdict
+    assert i == 0 and values[1] == 0 and values[0] > 0
+    assert sides.certified_difference(i, point) is None  # SymPy cannot tell the difference from 0
+    info = {"component": i, "values": values, "dps": dps}
+    assert not Engine._recheck(sides, point, info, (numeric.REL_TOL, 0))
+
+
 def test_a_quadrature_is_judged_against_the_size_of_its_integrand():
     """Issue 10 items 5 and 7: a quadrature has no absolute floor. An odd integrand's rounding residue is a
     cancellation (exactly 0, so that an outer integral does not integrate noise, and quickly: the 5.15 lamina's

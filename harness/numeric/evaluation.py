@@ -332,10 +332,12 @@ class Sides:
     def certified_difference(self, i, point):
         """lhs_i - rhs_i at point by SymPy's evalf, which raises its working precision until the digits it
         returns are right (strict): None when they cannot be (an exact zero that mpmath computed as a number
-        or as 0 through a cancellation deeper than its precision). Only for what evalf evaluates directly."""
+        or as 0 through a cancellation deeper than its precision). Only for what evalf evaluates directly: an
+        entry of a matrix exponential too, so that C e^B C^-1, whose entry (0, 0) is a sum of two entries of e^B
+        that cancel to e^(a+b) inside one term, is not taken for 0 at b = -10^6 (a true claim was refuted)."""
         subs = {s: exact(point[s]) for s in self.symbols}
         difference = self.pairs[i][0] - self.pairs[i][1]
-        if difference.has(*SLOW_ONLY, MatrixExpEntry, sp.Integral):
+        if difference.has(*SLOW_ONLY, sp.Integral):
             return NotImplemented
         try:
             value = difference.xreplace(subs).evalf(CERTIFIED_DIGITS, strict=True, maxn=2 * MAX_DPS)
