@@ -162,50 +162,32 @@ def test_a_time_limit_holds_when_the_alarm_lands_in_a_finalizer(monkeypatch):
     assert symbolic.StrategyTimeout in dropped
 
 
-def _descendants(pid):
-    """The pids of the processes under pid (from /proc: the runner needs Linux anyway)."""
-    children = {}
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
-        except (OSError, IndexError):
-            continue
-        children.setdefault(int(fields[1]), []).append(int(entry.name))
-    found, todo = [], [pid]
-    while todo:
-        for child in children.get(todo.pop(), []):
-            found.append(child)
-            todo.append(child)
-    return found
-
-
 def test_an_interrupted_run_exits_130_and_leaves_no_worker_behind(tmp_path):
     """The README's exit code 130 (Ctrl-C) and "an interrupted run stops the claims in flight": a run in the
     middle of a claim that outlasts every patience, interrupted, ends at once, its workers and its Maxima gone,
     and writes no report."""
     import signal
     import time
+
+    import psutil
     run = subprocess.Popen([sys.executable, "-m", "harness.cli", "run", str(HERE / "runs" / "hang.yaml"),
                             "--timeout", "600", "--no-cache", "--json", str(tmp_path / "r.json")],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))  # as from a terminal
-    deadline = time.monotonic() + 120
-    while not _descendants(run.pid) and time.monotonic() < deadline:  # the slow claim's worker has started
-        time.sleep(0.2)
-    workers = _descendants(run.pid)
-    assert workers, "the run started no worker"
+    tree, deadline = psutil.Process(run.pid), time.monotonic() + 120
+    while time.monotonic() < deadline and not any("python" in c.name() for c in tree.children()):
+        time.sleep(0.2)  # until the slow claim's worker (a forked Python beside the Maxima of its slot) runs
+    workers = tree.children(recursive=True)
+    assert any("python" in c.name() for c in workers), "the run started no worker"
     time.sleep(1.0)
     run.send_signal(signal.SIGINT)
     try:
         _, stderr = run.communicate(timeout=30)
     except subprocess.TimeoutExpired:
-        for pid in [run.pid, *_descendants(run.pid)]:
-            os.kill(pid, signal.SIGKILL)
+        for process in [tree, *tree.children(recursive=True)]:
+            process.kill()
         pytest.fail("the interrupted run went on")
     assert run.returncode == 130 and "interrupted" in stderr and "Traceback" not in stderr, stderr
     assert not (tmp_path / "r.json").exists()
-    time.sleep(0.5)
-    assert not [pid for pid in workers if Path(f"/proc/{pid}").exists()
-                and "zombie" not in (Path(f"/proc/{pid}/status").read_text(errors="replace"))]
+    _, alive = psutil.wait_procs(workers, timeout=5)
+    assert not [p for p in alive if p.status() != psutil.STATUS_ZOMBIE], alive
