@@ -60,9 +60,8 @@ class ExpressionParser:
 
     def with_local(self, extra, texts=None):
         visible = frozenset(self.local)
-        parser = ExpressionParser(self.table, self.mechanics.canonical, {**self.local, **extra},
-                                  {**self.texts, **{name: (text, visible) for name, text in (texts or {}).items()}})
-        return parser
+        return ExpressionParser(self.table, self.mechanics.canonical, {**self.local, **extra},
+                                {**self.texts, **{name: (text, visible) for name, text in (texts or {}).items()}})
 
     # entry points ------------------------------------------------------------
 
@@ -405,6 +404,7 @@ class ExpressionParser:
             raise SpecError(f"Sum(f, (n, a, b)) needs the summand and its limits: {self.text!r}")
         limits = self._limits(node.args[1:], integer=True)
         try:
+            vocabulary.check_sum_range(limits, is_outer=lambda s: isinstance(s, BoundVariable))
             return sp.Sum(self.visit(node.args[0]), *limits)
         finally:
             self.bound.pop()

@@ -143,6 +143,36 @@ FUNCTIONS = {
     "delta": (lambda i, j: sp.KroneckerDelta(i, j, evaluate=i != j), {2}),  # delta(i, i) is a trace
 }
 
+def check_sum_range(limits, is_outer):
+    """A SpecError when a Sum with these (variable, lo, hi) limits has no meaning as written.
+
+    A sum runs over the integers lo <= n <= hi: its bounds are integers (or oo), and hi >= lo - 1 (at
+    hi = lo - 1 it is the empty sum). SymPy's Sum follows Karr's convention instead, which gives a real
+    bound, or a range that runs backwards, a value of its own (Sum(1, (k, 1, -3)) is -3, not the empty 0):
+    both backends and evalf would then prove a claim that is false as written. A range that runs backwards
+    at a sample point puts the point outside the claim's domain (evaluation.py); a range whose bounds use
+    the variable of an enclosing sum (is_outer(symbol)) must not run backwards for any of its values.
+    """
+    for variable, lo, hi in limits:
+        for bound in (lo, hi):
+            if bound not in (sp.oo, -sp.oo) and bound.is_integer is not True:
+                raise SpecError(f"the bounds of a sum are integers, and {bound} is not known to be one", hint=SUM_HINT)
+        backwards = runs_backwards(lo, hi)
+        outer = sorted((s for s in lo.free_symbols | hi.free_symbols if is_outer(s)), key=str)
+        if backwards or (outer and backwards is not False):
+            some = f" for some values of {', '.join(map(str, outer))}" if not backwards else ""
+            raise SpecError(f"the sum over {variable} from {lo} to {hi} runs backwards{some}", hint=SUM_HINT)
+
+
+SUM_HINT = ("a sum runs over the integers from its lower bound up to its upper one: declare the symbols of "
+            "its bounds integer (n: {integer: true}), and nonnegative where the range needs it")
+
+
+def runs_backwards(lo, hi):
+    """Whether a sum from lo to hi runs backwards (hi < lo - 1): True, False, or None when unknown."""
+    return (hi - lo + 1).is_extended_negative
+
+
 # Parsed by the parser itself, because they bind a variable or take a literal.
 SPECIAL_FORMS = ("diff", "integrate", "Sum", "limit", "nsolve", "subs")
 MECHANICS = ("PB", "Dt", "EL")

@@ -11,7 +11,7 @@ import sympy as sp
 from sympy.core.evalf import PrecisionExhausted
 from sympy.printing.pycode import MpmathPrinter
 
-from harness.language.vocabulary import MatrixExpEntry, NSolve, numeric_matrix_exp
+from harness.language.vocabulary import MatrixExpEntry, NSolve, numeric_matrix_exp, runs_backwards
 
 WORKING_DPS = 30
 CONFIRM_DPS = 50
@@ -228,6 +228,8 @@ class Evaluator:
         subs = {s: exact(v) for s, v in zip(self.symbols, values_at_point)}
         values = []
         for expr in self.exprs:
+            if expr.has(sp.Sum) and _runs_backwards_at(expr, subs):
+                raise InvalidPoint("a sum runs backwards here: the point is outside the claim's domain")
             try:
                 if expr.has(sp.Limit):  # evalf does not look inside a limit: substitute, take it, then evaluate
                     value = _take_limits(_protect_limit_variables(expr).xreplace(subs)).doit().evalf(dps)
@@ -235,6 +237,8 @@ class Evaluator:
                     value = expr.xreplace(subs).evalf(dps)
                 else:
                     value = expr.evalf(dps, subs=subs)
+                    if value.has(sp.Sum):  # evalf leaves a sum whose bounds use another's variable: sum it out
+                        value = expr.xreplace(subs).replace(lambda e: isinstance(e, sp.Sum), lambda e: e.doit()).evalf(dps)
             except EVALUATION_ERRORS as exc:
                 raise InvalidPoint(str(exc)) from None
             leftover = value.free_symbols | value.atoms(sp.core.function.AppliedUndef)
@@ -248,6 +252,13 @@ class Evaluator:
             except (TypeError, ValueError) as exc:
                 raise InvalidPoint(str(exc)) from None
         return values
+
+
+def _runs_backwards_at(expr, subs):
+    """Whether a sum of expr runs backwards at the point, where SymPy's Sum is not the sum as written
+    (vocabulary.check_sum_range refuses the sums that may do so anywhere else)."""
+    return any(runs_backwards(lo.xreplace(subs), hi.xreplace(subs))
+               for s in expr.atoms(sp.Sum) for _, lo, hi in s.limits)
 
 
 def exact(value):
