@@ -63,7 +63,6 @@ TWINS = [
     (r"\int_0^{\pi} \sin u \, du", "integrate(sin(u), (u, 0, pi))"),
     (r"\int_a^b f\,dx + 1", "integrate(f, (x, a, b)) + 1"),
     (r"\int_0^1 \int_0^u x u \, dx \, du", "integrate(integrate(x*u, (x, 0, u)), (u, 0, 1))"),
-    (r"\int x\,dx", "integrate(x, x)"),
     (r"\lim_{u \to 0} \frac{\sin u}{u}", "limit(sin(u)/u, u, 0)"),
     (r"a \cdot b \times x", "a*b*x"),
     (r"\left( a + b \right)^2 - (a - b)", "(a + b)**2 - (a - b)"),
@@ -85,6 +84,13 @@ def test_latex_is_its_sympy_syntax_twin(parser, formula, sympy_syntax):
     got, expected = tex(parser, formula), parser.expression(sympy_syntax)
     assert evaluate_derivatives(got) == evaluate_derivatives(expected)
     assert type(got) is type(expected)
+
+
+def test_an_indefinite_integral_is_refused_as_in_sympy_syntax(parser):
+    """Any antiderivative, not a value: every claim with one was an error verdict (no sample point has a value)."""
+    for text in ("integrate(x, x)", {"tex": r"\int x\,dx"}):
+        with pytest.raises(SpecError, match="an indefinite integral is not a value"):
+            parser.expression(text)
 
 
 def test_sums_and_integrals_bind_their_variables(parser):

@@ -384,8 +384,9 @@ class ExpressionParser:
                 name, var = self._bound_variable(limit.elts[0], integer, (lo, hi))
                 scope[name] = var
                 limits.append((var, lo, hi))
-            elif isinstance(limit, ast.Name) and not integer:
-                limits.append(self.visit(limit))
+            elif isinstance(limit, ast.Name) and not integer:  # any antiderivative: no value to compare
+                raise SpecError(f"an indefinite integral is not a value, but any antiderivative: {self.text!r}",
+                                hint="integrate over (x, a, b), or state that F is an antiderivative: diff(F, x) = f")
             else:
                 raise SpecError(f"a limit must be (variable, low, high): {self._segment(limit)!r}")
         return limits
