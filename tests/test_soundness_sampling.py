@@ -260,3 +260,12 @@ def test_a_cancellation_inside_one_term_is_no_counterexample():
     assert sides(({y: 1}), 800)[0][0] == 0  # what mpmath computes, at every precision up to 800 digits
     assert sides.certified_difference(0, {y: 1}) is None
     assert abs(sides.certified_difference(1, {y: 1}) - 1) < 1e-14
+
+
+def test_a_point_without_a_value_says_why():
+    """mpmath raises a bare ZeroDivisionError in the quadrature of a divergent integral: a value claim's error
+    read "cannot evaluate: ;"."""
+    from harness.numeric import evaluation as numeric
+    y = sp.Symbol("y", real=True)
+    with pytest.raises(numeric.InvalidPoint, match="ZeroDivisionError"):
+        numeric.Evaluator([sp.Integral(1 / y**2, (y, -1, 1))], [])({})

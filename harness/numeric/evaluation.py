@@ -25,6 +25,11 @@ class InvalidPoint(Exception):
     """The expression has no finite value here (a pole, a branch cut, a failed quadrature)."""
 
 
+def _reason(exc):
+    """What an evaluation error says, or its name when it says nothing (mpmath's bare ZeroDivisionError)."""
+    return str(exc) or type(exc).__name__
+
+
 class NotNumeric(Exception):
     """The expression still contains something that has no number: a harness or spec gap, not a bad point."""
 
@@ -214,7 +219,7 @@ class Evaluator:
                 except NameError:
                     self._fast = None
                 except EVALUATION_ERRORS as exc:
-                    raise InvalidPoint(str(exc)) from None
+                    raise InvalidPoint(_reason(exc)) from None
             if values is None:
                 values = self._evalf([point[s] for s in self.symbols], dps)
             result = [mpmath.mpmathify(v) for v in values]
@@ -240,7 +245,7 @@ class Evaluator:
                     if value.has(sp.Sum):  # evalf leaves a sum whose bounds use another's variable: sum it out
                         value = expr.xreplace(subs).replace(lambda e: isinstance(e, sp.Sum), lambda e: e.doit()).evalf(dps)
             except EVALUATION_ERRORS as exc:
-                raise InvalidPoint(str(exc)) from None
+                raise InvalidPoint(_reason(exc)) from None
             leftover = value.free_symbols | value.atoms(sp.core.function.AppliedUndef)
             if leftover:
                 raise NotNumeric(f"cannot evaluate {expr} numerically: {', '.join(map(str, leftover))} has no value")
@@ -250,7 +255,7 @@ class Evaluator:
                 values.append(mpmath.mpmathify(complex(value)) if not value.is_real
                               else mpmath.mpf(sp.Float(value, dps)._mpf_))
             except (TypeError, ValueError) as exc:
-                raise InvalidPoint(str(exc)) from None
+                raise InvalidPoint(_reason(exc)) from None
         return values
 
 
