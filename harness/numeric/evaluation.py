@@ -236,14 +236,15 @@ class Evaluator:
             if expr.has(sp.Sum) and _runs_backwards_at(expr, subs):
                 raise InvalidPoint("a sum runs backwards here: the point is outside the claim's domain")
             try:
-                if expr.has(sp.Limit):  # evalf does not look inside a limit: substitute, take it, then evaluate
+                # Substituted exactly, then evaluated: evalf(subs=...) makes a number of no digits of an exact 0/0
+                # (the 1048576 of (1 - x**N)/(1 - x) at x = 1, which refuted a true claim), and does not look
+                # inside a limit or the matrix of an exponential.
+                if expr.has(sp.Limit):  # substitute, take the limit, then evaluate
                     value = _take_limits(_protect_limit_variables(expr).xreplace(subs)).doit().evalf(dps)
-                elif expr.has(MatrixExpEntry):  # nor inside the matrix of an exponential
-                    value = expr.xreplace(subs).evalf(dps)
                 else:
-                    value = expr.evalf(dps, subs=subs)
+                    value = expr.xreplace(subs).evalf(dps)
                     if value.has(sp.Sum):  # evalf leaves a sum whose bounds use another's variable: sum it out
-                        value = expr.xreplace(subs).replace(lambda e: isinstance(e, sp.Sum), lambda e: e.doit()).evalf(dps)
+                        value = value.replace(lambda e: isinstance(e, sp.Sum), lambda e: e.doit()).evalf(dps)
             except EVALUATION_ERRORS as exc:
                 raise InvalidPoint(_reason(exc)) from None
             leftover = value.free_symbols | value.atoms(sp.core.function.AppliedUndef)

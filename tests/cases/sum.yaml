@@ -43,3 +43,10 @@ claims:
     lhs: "Sum(Sum(x, (j, 0, k)), (k, 0, m))"
     rhs: "x*(m + 1)**2"
     test: {verdict: refuted, counterexample: [m]}
+  - id: geometric
+    kind: identity
+    text: "the finite geometric series; at x = 1 the right side is 0/0, where evalf(subs=...) made a number of no digits
+      of it (1048576), a confirmed counterexample that Maxima's proof then met as a conflict"
+    lhs: "Sum(x**k, (k, 0, m - 1))"
+    rhs: "(1 - x**m)/(1 - x)"
+    test: {verdict: proved}
