@@ -269,3 +269,19 @@ def test_a_point_without_a_value_says_why():
     y = sp.Symbol("y", real=True)
     with pytest.raises(numeric.InvalidPoint, match="ZeroDivisionError"):
         numeric.Evaluator([sp.Integral(1 / y**2, (y, -1, 1))], [])({})
+
+
+def test_a_limit_at_a_sample_point_is_confirmed_by_an_extrapolation():
+    """The backends and the sample points took limits by the same algorithm (SymPy's): a wrong limit of SymPy's
+    (issue sympy/sympy#25885 gave 1 for this one, which is exp(-1/2)) would have been proved and confirmed by
+    every sample. Its value at a point now counts only once mpmath's extrapolation agrees, which a slow
+    approach (x log x, with its logarithm) must still do."""
+    from harness.numeric import evaluation as numeric
+    from harness.numeric import limits
+    y = sp.Dummy("y", real=True)
+    wrong = sp.Limit((1 + 1 / y) ** (y**2) / sp.exp(y), y, sp.oo)
+    with pytest.raises(numeric.InvalidPoint, match="mpmath's extrapolations 0.6065306597"):
+        limits._extrapolation_agrees(wrong, sp.Integer(1))
+    assert limits._extrapolation_agrees(wrong, sp.exp(-sp.Rational(1, 2))) == sp.exp(-sp.Rational(1, 2))
+    slow = sp.Limit(y * sp.log(y), y, 0, "+")
+    assert limits._extrapolation_agrees(slow, slow.doit()) == 0

@@ -240,7 +240,8 @@ class Evaluator:
                 # (the 1048576 of (1 - x**N)/(1 - x) at x = 1, which refuted a true claim), and does not look
                 # inside a limit or the matrix of an exponential.
                 if expr.has(sp.Limit):  # substitute, take the limit, then evaluate
-                    value = _take_limits(_protect_limit_variables(expr).xreplace(subs)).doit().evalf(dps)
+                    from harness.numeric.limits import take_limits  # limits.py builds on this module
+                    value = take_limits(expr, subs).evalf(dps)
                 else:
                     value = expr.xreplace(subs).evalf(dps)
                     if value.has(sp.Sum):  # evalf leaves a sum whose bounds use another's variable: sum it out
@@ -276,28 +277,6 @@ def exact(value):
     if isinstance(value, int):
         return sp.Integer(value)
     return sp.Float(mpmath.mpmathify(value), WORKING_DPS)
-
-
-def _take_limits(expr):
-    """Carry out each limit at a sample point: by continuity where its body is a polynomial in its variable
-    and the point is finite (exact from both sides, and cheap: a two-sided limit is two limits), else by
-    SymPy's limit."""
-    def take(limit):
-        body, variable, point, _ = limit.args
-        if point.is_finite and body.is_polynomial(variable):
-            return body.xreplace({variable: point})
-        return limit.doit()
-    return expr.replace(lambda e: isinstance(e, sp.Limit), take)
-
-
-def _protect_limit_variables(expr):
-    """Rename each limit's variable apart, so that substituting a sample value for a symbol of the
-    same name outside the limit leaves the limit itself alone."""
-    def renamed(limit):
-        body, variable, point, direction = limit.args
-        fresh = sp.Dummy(variable.name, **variable.assumptions0)
-        return sp.Limit(body.xreplace({variable: fresh}), fresh, point, str(direction))
-    return expr.replace(lambda e: isinstance(e, sp.Limit), renamed)
 
 
 def close(a, b, rel_tol=REL_TOL, abs_tol=ABS_TOL):
