@@ -71,6 +71,15 @@ def numeric_matrix_exp(rows, prec):
         return mpmath.expm(mpmath.matrix([list(row) for row in rows]))
 
 
+class IndexDelta(sp.KroneckerDelta):
+    """The Kronecker delta of a spec: SymPy's, but delta(i, j)**2 stays a square. SymPy writes it delta(i, j),
+    which hides the repeated indices of delta(i, j)*delta(i, j) (a sum over i and j, 3) from Einstein's
+    rule: the claim was refused for "different free indices"."""
+
+    def _eval_power(self, exponent):
+        return None
+
+
 def _matrix_only(name, method):
     def apply(m):
         if not isinstance(m, sp.MatrixBase):
@@ -140,7 +149,7 @@ FUNCTIONS = {
     "dot": (_vector_pair("dot", lambda a, b: a.dot(b)), {2}),
     "cross": (_vector_pair("cross", lambda a, b: a.cross(b)), {2}),
     "eps": (sp.LeviCivita, {2, 3, 4, 5, 6}),
-    "delta": (lambda i, j: sp.KroneckerDelta(i, j, evaluate=i != j), {2}),  # delta(i, i) is a trace
+    "delta": (lambda i, j: IndexDelta(i, j, evaluate=i != j), {2}),  # delta(i, i) is a trace
 }
 
 def check_sum_range(limits, is_outer):

@@ -29,3 +29,17 @@ claims:
     lhs: "delta(i, i)"
     rhs: 2
     test: {verdict: proved}
+  - id: delta-squared-is-a-trace
+    kind: tensor-identity
+    text: "delta_ij delta_ij = 3 (SymPy wrote the product delta_ij, whose i and j then looked free: the claim was refused)"
+    indices: [i, j]
+    lhs: "delta(i, j)*delta(i, j)"
+    rhs: "3"
+    test: {verdict: proved}
+  - id: delta-squared-wrong
+    kind: tensor-identity
+    text: "delta_ij delta_ij = 1 (false)"
+    indices: [i, j]
+    lhs: "delta(i, j)*delta(i, j)"
+    rhs: "1"
+    test: {verdict: refuted}
