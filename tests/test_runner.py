@@ -1,5 +1,6 @@
 """The runner: timeouts, isolation of a crashing claim, reproducibility."""
 
+import gc
 import json
 import os
 import subprocess
@@ -12,6 +13,7 @@ from conftest import load_case_file
 from harness.language import kinds
 from harness.language.kinds import Kind
 from harness.language.spec import load_problem
+from harness.language.verdicts import Outcome
 from harness.runner import run_claims
 from harness.settings import Settings
 
@@ -47,6 +49,28 @@ def test_a_crashing_claim_costs_that_claim_only(crashing_kind):
     crashed, fine = run_claims([first, second], Settings(samples=20), jobs=2)
     assert crashed["verdict"] == "error" and "worker died (exit code 3)" in crashed["detail"]
     assert fine["verdict"] == "refuted"
+
+
+@pytest.fixture
+def counting_kind():
+    def check(claim, engine):  # what a hypothesis search's gc.collect() would walk in this worker
+        return Outcome.error(f"{len(gc.get_objects())} objects")
+
+    kinds.KINDS["identity-count"] = Kind("identity-count", check, {}, "counts")
+    yield
+    del kinds.KINDS["identity-count"]
+
+
+def test_a_worker_collects_none_of_what_its_parent_made(counting_kind):
+    problem, _ = load_case_file(HERE / "cases" / "derivation.yaml")
+    claims = problem.claims[:2]
+    for claim in claims:
+        claim.kind = "identity-count"
+    run_claims(claims, Settings(samples=20), jobs=1)  # the parent is ready to fork: frozen once
+    made_since = [[n] for n in range(300_000)]  # what a long run keeps: its records
+    counted = run_claims(claims, Settings(samples=20), jobs=1)
+    for result in counted:
+        assert int(result["detail"].split()[0]) < 100_000, result["detail"]
 
 
 def _verdicts(path):
