@@ -55,6 +55,13 @@ def test_decimals_are_exact(parser):
     assert parser.expression("1e-3") == sp.Rational(1, 1000)
 
 
+def test_a_delta_keeps_its_square_and_its_name():
+    indices = ExpressionParser(SymbolTable.build({"i": "integer", "j": "integer"}, [], file="test.yaml"))
+    square = indices.expression("delta(i, j)*delta(i, j)")
+    assert isinstance(square, sp.Pow) and square.exp == 2  # Einstein's rule still sees i and j twice
+    assert str(square) == "delta(i, j)**2"  # as messages show it
+
+
 def test_coordinates_and_their_derivatives_are_symbols(parser):
     names = parser.table.names
     r = parser.table.coordinates["r"]

@@ -79,6 +79,9 @@ class IndexDelta(sp.KroneckerDelta):
     def _eval_power(self, exponent):
         return None
 
+    def _sympystr(self, printer):  # a message shows the name the spec wrote
+        return "delta({}, {})".format(*map(printer._print, self.args))
+
 
 def _matrix_only(name, method):
     def apply(m):
@@ -152,6 +155,11 @@ FUNCTIONS = {
     "delta": (lambda i, j: IndexDelta(i, j, evaluate=i != j), {2}),  # delta(i, i) is a trace
 }
 
+
+SUM_HINT = ("a sum runs over the integers from its lower bound up to its upper one: declare the symbols of "
+            "its bounds integer (n: {integer: true}), and nonnegative where the range needs it")
+
+
 def check_sum_range(limits, is_outer):
     """A SpecError when a Sum with these (variable, lo, hi) limits has no meaning as written.
 
@@ -171,10 +179,6 @@ def check_sum_range(limits, is_outer):
         if backwards or (outer and backwards is not False):
             some = f" for some values of {', '.join(map(str, outer))}" if not backwards else ""
             raise SpecError(f"the sum over {variable} from {lo} to {hi} runs backwards{some}", hint=SUM_HINT)
-
-
-SUM_HINT = ("a sum runs over the integers from its lower bound up to its upper one: declare the symbols of "
-            "its bounds integer (n: {integer: true}), and nonnegative where the range needs it")
 
 
 def runs_backwards(lo, hi):

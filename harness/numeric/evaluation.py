@@ -184,6 +184,16 @@ def compile_at_once(symbols, exprs, **options):
     return sp.lambdify(fresh, [e.xreplace(renaming) for e in exprs], dummify=False, **options)
 
 
+def compile_mpmath(symbols, exprs):
+    """The values of exprs at a point (symbols' values as mpmath numbers), as one compiled function; None where
+    lambdify's printer cannot write a node (then evalf evaluates instead)."""
+    functions = {"quad": adaptive_quad, "matrix_exp_entry": matrix_exp_entry}
+    try:
+        return compile_at_once(symbols, exprs, modules=[functions, "mpmath"], printer=NumericPrinter(LAMBDIFY_SETTINGS))
+    except Exception:  # whatever lambdify raises on a node it cannot print
+        return None
+
+
 def matrix_exp_entry(rows, i, j):
     """What NumericPrinter prints for an entry of exp(M): rows are M's entries at the point."""
     return numeric_matrix_exp(rows, mpmath.mp.prec)[i, j]
@@ -199,14 +209,8 @@ class Evaluator:
     def __init__(self, exprs, symbols):
         self.exprs = [sp.sympify(e) for e in exprs]
         self.symbols = list(symbols)
-        self._fast = None
-        if not any(e.has(*SLOW_ONLY) for e in self.exprs):
-            try:
-                functions = {"quad": adaptive_quad, "matrix_exp_entry": matrix_exp_entry}
-                self._fast = compile_at_once(self.symbols, self.exprs, modules=[functions, "mpmath"],
-                                             printer=NumericPrinter(LAMBDIFY_SETTINGS))
-            except Exception:  # lambdify cannot print some node: evaluate with evalf instead
-                self._fast = None
+        slow = any(e.has(*SLOW_ONLY) for e in self.exprs)
+        self._fast = None if slow else compile_mpmath(self.symbols, self.exprs)
 
     def __call__(self, point, dps=WORKING_DPS):
         """Values at point (symbol -> sample value); raises InvalidPoint where undefined."""

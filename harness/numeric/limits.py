@@ -11,8 +11,7 @@ import functools
 import mpmath
 import sympy as sp
 
-from harness.numeric.evaluation import (EVALUATION_ERRORS, LAMBDIFY_SETTINGS, SLOW_ONLY, WORKING_DPS, InvalidPoint,
-                                        NumericPrinter, adaptive_quad, close, compile_at_once, matrix_exp_entry)
+from harness.numeric.evaluation import EVALUATION_ERRORS, SLOW_ONLY, WORKING_DPS, InvalidPoint, close, compile_mpmath
 
 
 def take_limits(expr, subs):
@@ -54,11 +53,8 @@ def _extrapolation_agrees(limit, value):
 
 @functools.lru_cache(maxsize=256)  # a point is judged at several precisions: one extrapolation per limit
 def _confirm(body, point, direction, numeric):
-    try:
-        functions = {"quad": adaptive_quad, "matrix_exp_entry": matrix_exp_entry}
-        compiled = compile_at_once([_VARIABLE], [body], modules=[functions, "mpmath"],
-                                   printer=NumericPrinter(LAMBDIFY_SETTINGS))
-    except Exception:  # a node the printer cannot write: SymPy's value alone, as for a sum
+    compiled = compile_mpmath([_VARIABLE], [body])
+    if compiled is None:  # a node the printer cannot write: SymPy's value alone, as for a sum
         return
 
     def f(x):

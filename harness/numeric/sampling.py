@@ -228,7 +228,8 @@ class FunctionFamily:
                     for i, j in combinations_with_replacement(range(n), 2))
         phase = sum((coefficient(f"k{i + 1}") * u[i] for i in range(n)), coefficient("phi", (-3.0, 3.0)))
         body += coefficient("c") * sp.sin(phase)
-        body += coefficient("d", (-1.0, 1.0)) * sp.exp(sum(coefficient(f"g{i + 1}", (-0.5, 0.5)) * u[i] for i in range(n)))
+        growth = sum(coefficient(f"g{i + 1}", (-0.5, 0.5)) * u[i] for i in range(n))
+        body += coefficient("d", (-1.0, 1.0)) * sp.exp(growth)
         return cls(sp.Lambda(u, body), coeffs)
 
     def describe(self, generic, point):
@@ -315,7 +316,8 @@ def search(probe, declarations: dict, *, samples: int, seed_value: int, shrink: 
 
     runner = settings(max_examples=max(1, samples), database=None, deadline=None, derandomize=False,
                       suppress_health_check=list(HealthCheck), verbosity=Verbosity.quiet,
-                      phases=(Phase.generate, Phase.shrink) if shrink else (Phase.generate,), report_multiple_bugs=False, print_blob=False)(
+                      phases=(Phase.generate, Phase.shrink) if shrink else (Phase.generate,),
+                      report_multiple_bugs=False, print_blob=False)(
         seed(seed_value)(given(strategy)(check)))
     try:
         with _points_from_the_seed_alone():
