@@ -112,7 +112,11 @@ SPLIT = yaml.safe_load((HERE / "split-claims.yaml").read_text(encoding="utf-8"))
 
 @pytest.fixture(scope="module")
 def library_claims():
-    problems, errors = load_library([HERE.parent / "problems"])
+    """The split claims, from their files of the library (a global id is the file's stem, then the claim's id)."""
+    stems = {case["id"].split("/")[0] for case in SPLIT["claims"]}
+    paths = [path for stem in sorted(stems) for path in (HERE.parent / "problems").rglob(f"{stem}.yaml")]
+    assert len(paths) == len(stems), "each split claim's file is in the library, once"
+    problems, errors = load_library(paths)
     assert not errors
     return {c.global_id: c for p in problems for c in p.claims}
 
