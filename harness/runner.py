@@ -134,8 +134,8 @@ def _cpu_backstop(timeout):
 
 def _worker(connection, claim, settings):
     # What the parent made since its own freeze (the records of the claims done so far) is out of reach of
-    # this child's collections too: each hypothesis search starts with a gc.collect() (it makes and registers
-    # its Random per thread, and this thread is new), which otherwise walks that state, a cost that grew
+    # this child's collections too: the claim's first hypothesis search makes and registers a Random for its
+    # thread (this thread is new) with a gc.collect(), which otherwise walks that state, a cost that grew
     # with the claims done (a median claim's 0.07 s became 1.1 s beside 2 million objects).
     gc.freeze()
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
