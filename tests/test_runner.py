@@ -32,14 +32,19 @@ def test_a_hanging_claim_is_cut_at_the_timeout_and_the_run_goes_on():
     assert quick["verdict"] == "proved"
 
 
+def _registered(name, check, description):
+    """A kind of the test's own, registered while the test runs."""
+    kinds.KINDS[name] = Kind(name, check, {}, description)
+    yield
+    del kinds.KINDS[name]
+
+
 @pytest.fixture
 def crashing_kind():
     def check(claim, engine):
         os._exit(3)  # what a segfault in a CAS looks like from outside
 
-    kinds.KINDS["identity-crash"] = Kind("identity-crash", check, {}, "crashes")
-    yield
-    del kinds.KINDS["identity-crash"]
+    yield from _registered("identity-crash", check, "crashes")
 
 
 def test_a_crashing_claim_costs_that_claim_only(crashing_kind):
@@ -56,9 +61,7 @@ def counting_kind():
     def check(claim, engine):  # what a hypothesis search's gc.collect() would walk in this worker
         return Outcome.error(f"{len(gc.get_objects())} objects")
 
-    kinds.KINDS["identity-count"] = Kind("identity-count", check, {}, "counts")
-    yield
-    del kinds.KINDS["identity-count"]
+    yield from _registered("identity-count", check, "counts")
 
 
 def test_a_worker_collects_none_of_what_its_parent_made(counting_kind):
@@ -69,6 +72,7 @@ def test_a_worker_collects_none_of_what_its_parent_made(counting_kind):
     run_claims(claims, Settings(samples=20), jobs=1)  # the parent is ready to fork: frozen once
     made_since = [[n] for n in range(300_000)]  # what a long run keeps: its records
     counted = run_claims(claims, Settings(samples=20), jobs=1)
+    del made_since  # kept alive while the workers ran
     for result in counted:
         assert int(result["detail"].split()[0]) < 100_000, result["detail"]
 
